@@ -1,0 +1,174 @@
+#pragma once
+// The resolved case: everything a run needs, in SI units with angles in radians. Filled by
+// read_case() (case_reader.hpp) from a YAML file whose angles are in degrees.
+//
+// Frames. Hub frame: origin at the hub centre, z up along the shaft (thrust positive along +z),
+// x towards the tail (psi = 0, blade over the tail), y to starboard for a counter-clockwise rotor
+// seen from above (the usual rotorcraft convention, positive rotation about +z). Wind-tunnel frame:
+// the free stream blows along +x of the untilted tunnel; the shaft is tilted aft by shaft_angle
+// (nose up = rotor disc tilted back, positive), so the flow meets a descending rotor from below.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rw {
+
+// Airfoil used along the span: C81 table for drag and moment, mean line for the lifting surface,
+// thickness for the acoustic thickness panels.
+struct AirfoilSpec {
+  std::string name;
+  std::filesystem::path table;  // resolved absolute path of the C81 file
+  std::string camber_line;      // NACA 4- or 5-digit designation, e.g. "0012", "23012"
+  double thickness_ratio = 0.12;
+  double trailing_edge_tab_deflection = 0.0;  // rad, positive trailing edge down
+};
+
+// Blade planform along the span, interpolated linearly between stations.
+struct BladeStations {
+  std::vector<double> r;        // m, from the rotation axis
+  std::vector<double> chord;    // m
+  std::vector<double> twist;    // rad, nose up positive, relative to the pitch bearing angle
+  std::vector<double> sweep;    // m, quarter-chord offset aft of the pitch axis (positive aft)
+  std::vector<std::string> airfoil;  // AirfoilSpec::name per station
+};
+
+// Section structural properties after Hodges' beam model; offsets are chordwise from the
+// reference axis, positive towards the leading edge.
+struct SectionStructure {
+  std::vector<double> r;                 // m
+  std::vector<double> mass_per_length;   // kg/m
+  std::vector<double> i11, i22, i33;     // kg m^2/m: torsional (polar), flap, lag mass inertias
+  std::vector<double> ea;                // N
+  std::vector<double> gj;                // N m^2
+  std::vector<double> ei_flap, ei_lag;   // N m^2
+  std::vector<double> cg_offset;         // m
+  std::vector<double> tension_offset;    // m
+};
+
+struct Rotor {
+  int blades = 0;
+  double radius = 0.0;          // m
+  double root_cutout = 0.0;     // m, inboard end of the lifting surface
+  bool clockwise = false;       // seen from above; false = counter-clockwise (positive about +z)
+  double precone = 0.0;         // rad
+  double pitch_axis = 0.25;     // chord fraction of the pitch (reference) axis from the leading edge
+  double aerodynamic_centre = 0.25;  // chord fraction
+  double hinge_offset = 0.0;    // m, structural root (clamp) radius for a hingeless blade
+  BladeStations stations;
+  std::vector<AirfoilSpec> airfoils;
+  std::optional<SectionStructure> structure;
+};
+
+struct PitchHarmonic {
+  int order = 0;             // n per rev
+  double cosine = 0.0;       // rad
+  double sine = 0.0;         // rad
+};
+
+// theta(psi) = collective + cyclic_cos cos(psi) + cyclic_sin sin(psi) + sum_n (...), psi the
+// blade azimuth.
+struct PitchControl {
+  double collective = 0.0;
+  double cyclic_cos = 0.0;
+  double cyclic_sin = 0.0;
+  std::vector<PitchHarmonic> higher_harmonics;
+};
+
+struct TrimTarget {
+  double thrust = 0.0;        // N
+  double roll_moment = 0.0;   // N m
+  double pitch_moment = 0.0;  // N m
+  double tolerance = 0.01;    // relative on thrust; moments to tolerance * thrust * radius
+  int max_iterations = 10;
+};
+
+struct Operating {
+  double omega = 0.0;              // rad/s
+  double free_stream = 0.0;        // m/s, tunnel speed
+  double shaft_angle = 0.0;        // rad, aft tilt positive
+  double flight_path_angle = 0.0;  // rad, climb positive (informational in the tunnel frame)
+  double density = 1.225;          // kg/m^3
+  double speed_of_sound = 340.3;   // m/s
+  double kinematic_viscosity = 1.46e-5;  // m^2/s
+  PitchControl pitch;
+  std::optional<TrimTarget> trim;
+};
+
+enum class Spacing { uniform, cosine, tip, root_and_tip };
+
+struct Discretisation {
+  int chordwise_panels = 8;
+  int spanwise_panels = 24;
+  Spacing chordwise_spacing = Spacing::cosine;
+  Spacing spanwise_spacing = Spacing::root_and_tip;
+  double azimuth_step = 0.0;       // rad
+  int beam_elements = 20;
+};
+
+enum class VortexKernel { winckelmans_leonard, gaussian };
+enum class Stretching { transposed, classical, none };
+enum class Integrator { rk2, rk3 };
+enum class Diffusion { none, core_spreading };
+
+struct WakeModel {
+  VortexKernel kernel = VortexKernel::winckelmans_leonard;
+  Stretching stretching = Stretching::transposed;
+  Integrator integrator = Integrator::rk2;
+  Diffusion diffusion = Diffusion::none;
+  double core_size_factor = 1.0;       // core = factor * local panel size at release
+  double near_wake_length = 0.25;      // fraction of the panel's distance travelled per step
+  double prune_age = 0.0;              // s, 0 = never
+  double prune_radius = 0.0;           // m, 0 = never (distance from the hub)
+  double prune_min_strength = 0.0;     // m^3/s
+};
+
+struct Schedule {
+  double revolutions = 1.0;
+  double load_ramp_revolutions = 3.0;
+  double wake_start_revolution = 0.0;  // free wake from this revolution on
+  double periodicity_tolerance = 0.0;  // relative change per revolution, 0 = run all revolutions
+  double checkpoint_every_revolutions = 0.0;  // 0 = no checkpoints
+};
+
+enum class ObserverKind { point, line, grid, sphere };
+enum class AcousticFrame { wind_tunnel, flight };
+
+struct ObserverGroup {
+  std::string name;
+  ObserverKind kind = ObserverKind::point;
+  std::vector<double> origin;   // m (point position, line start, grid origin, sphere centre)
+  std::vector<double> end;      // m, line end
+  std::vector<double> axis_u, axis_v;  // m, grid edge vectors
+  int count_u = 1, count_v = 1; // points along a line / grid edges / sphere polar x azimuth
+  double radius = 0.0;          // m, sphere
+};
+
+struct Acoustics {
+  bool enabled = false;
+  AcousticFrame frame = AcousticFrame::wind_tunnel;
+  std::vector<ObserverGroup> observers;
+  int samples_per_revolution = 1024;
+};
+
+struct Outputs {
+  int vtk_every_steps = 0;      // 0 = none
+  int loads_every_steps = 1;
+  bool plots = true;
+};
+
+struct Case {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;   // where it was read from
+  Rotor rotor;
+  Operating operating;
+  Discretisation discretisation;
+  WakeModel wake;
+  Schedule schedule;
+  Acoustics acoustics;
+  Outputs outputs;
+  bool elastic = false;         // beam coupling on (needs rotor.structure)
+};
+
+}  // namespace rw
