@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
@@ -346,6 +347,21 @@ std::vector<double> MapReader::numbers(const std::string& key, Unit u, Bound b,
   return v;
 }
 
+std::string MapReader::existing_file(const std::string& key, const std::string& base_dir,
+                                     const std::string& what) {
+  note_read(key);
+  const YAML::Node n = scalar_node(key, what);
+  if (!n.IsDefined() || n.IsNull())
+    throw InputError(where() + ": " + m_path + ": missing required key '" + key + "' (" + what + ")");
+  const std::filesystem::path given = n.Scalar();
+  const std::filesystem::path full =
+      std::filesystem::weakly_canonical(given.is_absolute() ? given : base_dir / given);
+  if (!std::filesystem::is_regular_file(full))
+    fail(key, what, "'" + given.string() + "', which does not exist (looked for " + full.string() + ")");
+  record(key, quote(full.string()), "");
+  return full.string();
+}
+
 std::vector<std::string> MapReader::texts(const std::string& key,
                                           std::optional<std::vector<std::string>> fallback) {
   note_read(key);
@@ -427,8 +443,9 @@ void MapReader::finish() const {
     const std::string hint = closest_match(key, known);
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw InputError(mark_text(m_doc->file, it->first.Mark()) + ": " + key_path(key) +
-                     ": unknown key" + (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
+    const bool overridden = m_doc->overrides.count(key_path(key)) > 0;
+    throw InputError((overridden ? where(key) : mark_text(m_doc->file, it->first.Mark())) + ": " +
+                     key_path(key) + ": unknown key" + (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
                      " (known here: " + list + ")");
   }
 }

@@ -100,6 +100,10 @@ class MapReader {
                      std::optional<std::string> fallback = {});
   std::vector<double> numbers(const std::string& key, Unit u, Bound b,
                               std::optional<std::vector<double>> fallback = {});
+  // A path relative to base_dir that must name an existing file; recorded as an absolute path so
+  // the resolved case can be run from anywhere.
+  std::string existing_file(const std::string& key, const std::string& base_dir,
+                            const std::string& what);
   std::vector<std::string> texts(const std::string& key,
                                  std::optional<std::vector<std::string>> fallback = {});
 

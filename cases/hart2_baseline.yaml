@@ -1,0 +1,71 @@
+# HART II baseline (BL), DNW 2001: 40 % Mach-scaled BO 105 model rotor in 6 deg descent, mu = 0.151.
+# Geometry and condition from the HART II test documentation as summarised in
+# cases/reference/hart2/README.md; structural properties from the paper's Table 2 (the same 40 %
+# BO 105 model blade), reference axis at 21 % chord. Initial controls from the HART II BL trim
+# (collective 3.8, cyclic 1.92 / -1.34 deg); trimmed to 3300 N and small hub moments.
+name: hart2_baseline
+description: HART II baseline, BO105 40% model, 6 deg descent, mu 0.151
+rotor:
+  blades: 4
+  radius: 2.0
+  root_cutout: 0.44
+  precone: 2.5
+  pitch_axis: 0.25
+  aerodynamic_centre: 0.25
+  hinge_offset: 0.44
+  airfoils:
+    - {name: NACA23012mod, table: airfoils/NACA23012_HART2.C81, camber_line: "23012",
+       thickness_ratio: 0.12}
+  stations:
+    r: [0.44, 2.0]
+    chord: [0.121, 0.121]
+    # linear twist -8 deg/R, zero at 0.75 R
+    twist: [4.24, -2.0]
+  structure:
+    r: [0.44, 2.0]
+    mass_per_length: [0.948, 0.948]
+    i11: [6.23e-4, 6.23e-4]
+    i22: [8.89e-6, 8.89e-6]
+    i33: [6.10e-4, 6.10e-4]
+    ea: [1.64e6, 1.64e6]
+    gj: [250, 250]
+    ei_flap: [190, 190]
+    ei_lag: [4710, 4710]
+operating:
+  omega: 109.12
+  free_stream: 32.9
+  shaft_angle: 5.3
+  flight_path_angle: -6.0
+  density: 1.2055
+  speed_of_sound: 341.7
+  pitch:
+    collective: 3.8
+    cyclic_cos: 1.92
+    cyclic_sin: -1.34
+  trim:
+    thrust: 3300
+    roll_moment: 0
+    pitch_moment: 0
+discretisation:
+  chordwise_panels: 10
+  spanwise_panels: 30
+  azimuth_step: 1.0
+  beam_elements: 20
+wake:
+  prune_radius: 12.0
+schedule:
+  revolutions: 18
+  load_ramp_revolutions: 3
+  wake_start_revolution: 14
+  periodicity_tolerance: 0.01
+  checkpoint_every_revolutions: 1
+acoustics:
+  enabled: true
+  frame: wind_tunnel
+  observers:
+    # microphone plane 2.215 m below the hub, 17 x 13 points, x -4 ... 4 m, y -2.69 ... 2.70 m
+    - {name: plane, kind: grid, origin: [-4.0, -2.69, -2.215], edge_u: [8.0, 0.0, 0.0],
+       edge_v: [0.0, 5.39, 0.0], count_u: 17, count_v: 13}
+    # transverse array 2 m downstream of the hub
+    - {name: array, kind: line, start: [2.0, -2.5, -2.215], end: [2.0, 2.5, -2.215], count: 11}
+elastic: true

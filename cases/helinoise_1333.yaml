@@ -1,0 +1,56 @@
+# HELINOISE case 1333 as the paper runs it (Tables 1 and 2): BO105 40 % model rotor, low-speed
+# descent, mu = 0.15, -6 deg flight path, 18 revolutions, loads ramped over the first 3.
+# Lifting surface and beam from 0.44 m outward (cantilevered there, as in the paper), pre-twist
+# -4 deg/m outboard of 0.44 m. The shaft tilt of the test is not in the paper; the HART II value for the
+# same rotor and descent (5.3 deg aft) is used.
+name: helinoise_1333
+description: HELINOISE 1333, BO105 40% model, mu 0.15, -6 deg descent
+rotor:
+  blades: 4
+  radius: 2.0
+  root_cutout: 0.44
+  pitch_axis: 0.21
+  aerodynamic_centre: 0.25
+  hinge_offset: 0.44
+  airfoils:
+    - {name: NACA23012mod, table: airfoils/NACA23012_HART2.C81, camber_line: "23012"}
+  stations:
+    r: [0.44, 2.0]
+    chord: [0.121, 0.121]
+    twist: [0.0, -6.24]
+  structure:
+    r: [0.44, 2.0]
+    mass_per_length: [0.948, 0.948]
+    i11: [6.23e-4, 6.23e-4]
+    i22: [8.89e-6, 8.89e-6]
+    i33: [6.10e-4, 6.10e-4]
+    ea: [1.64e6, 1.64e6]
+    gj: [250, 250]
+    ei_flap: [190, 190]
+    ei_lag: [4710, 4710]
+operating:
+  rpm: 1050
+  free_stream: 33.0
+  shaft_angle: 5.3
+  flight_path_angle: -6.0
+  density: 1.225
+  speed_of_sound: 340.3
+  pitch:
+    collective: 3.8
+    cyclic_cos: 1.92
+    cyclic_sin: -1.34
+discretisation:
+  chordwise_panels: 10
+  spanwise_panels: 30
+  azimuth_step: 4.0
+schedule:
+  revolutions: 18
+  load_ramp_revolutions: 3
+  wake_start_revolution: 14
+acoustics:
+  enabled: true
+  observers:
+    - {name: plane, kind: grid, origin: [-4.0, -2.69, -2.215], edge_u: [8.0, 0.0, 0.0],
+       edge_v: [0.0, 5.39, 0.0], count_u: 17, count_v: 13}
+    - {name: array, kind: line, start: [2.0, -2.5, -2.215], end: [2.0, 2.5, -2.215], count: 11}
+elastic: true

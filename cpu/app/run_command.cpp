@@ -1,0 +1,60 @@
+#include <cmath>
+
+#include "commands.hpp"
+#include "common/backend.hpp"
+#include "common/case_reader.hpp"
+#include "common/run_directory.hpp"
+#include "common/units.hpp"
+#include "solve.hpp"
+
+namespace rw::app {
+
+namespace {
+
+nlohmann::json device_summary(Backend backend) {
+  const CudaDeviceInfo& cuda = cuda_device_info();
+  if (backend == Backend::cpu) return {{"kind", "cpu"}};
+  return {{"kind", "cuda"}, {"name", cuda.name},
+          {"compute_capability", std::to_string(cuda.compute_major) + "." +
+                                     std::to_string(cuda.compute_minor)},
+          {"memory_gib", cuda.memory_gib}};
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  // Everything is validated before the output folder is touched: bad input leaves nothing behind.
+  const LoadedCase lc = read_case(options.case_file, options.overrides);
+  const Backend backend = resolve_backend(options.backend);
+  RunDirectory dir(options.out_dir.empty() ? "out/" + lc.data.name : options.out_dir);
+  dir.write_text("case.resolved.yaml", lc.resolved_yaml());
+
+  const Case& c = lc.data;
+  const double steps_per_rev = 2.0 * pi / c.discretisation.azimuth_step;
+  auto& s = dir.summary();
+  s["case"] = c.name;
+  s["case_file"] = c.file.string();
+  s["overrides"] = options.overrides;
+  s["backend"] = to_string(backend);
+  s["device"] = device_summary(backend);
+  s["rotorwake_version"] = version_text();
+  s["steps_per_revolution"] = steps_per_rev;
+  s["revolutions_planned"] = c.schedule.revolutions;
+  s["steps_planned"] = long(std::lround(steps_per_rev * c.schedule.revolutions));
+  dir.log("rotorwake run " + c.name + " on " + to_string(backend) + " into " + dir.path().string());
+  dir.write_summary("running");
+  try {
+    const std::string status = solve(lc, backend, dir);
+    dir.write_summary(status);
+    dir.log("finished (" + status + ") in " + std::to_string(dir.elapsed_seconds()) + " s");
+  } catch (const std::exception& e) {
+    // Keep what was computed; say why the run stopped.
+    dir.summary()["error"] = e.what();
+    dir.write_summary("failed");
+    dir.log(std::string("stopped: ") + e.what(), false);
+    throw;
+  }
+  return 0;
+}
+
+}  // namespace rw::app

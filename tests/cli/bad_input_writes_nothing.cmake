@@ -1,0 +1,12 @@
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${RW} run ${CASE} --out ${OUT} --set operating.density=0 RESULT_VARIABLE rc
+  ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "a non-physical density was accepted")
+endif()
+if(NOT err MATCHES "operating.density")
+  message(FATAL_ERROR "message does not name the key: ${err}")
+endif()
+if(EXISTS ${OUT})
+  message(FATAL_ERROR "bad input left an output folder behind")
+endif()

@@ -1,0 +1,126 @@
+#include "common/case_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "case_file_fixture.hpp"
+#include "common/error.hpp"
+#include "common/units.hpp"
+
+namespace rw {
+namespace {
+
+using test::expect_error;
+using test::write_temp;
+
+const std::string kCases = std::string(RW_SOURCE_DIR) + "/cases/";
+
+// A small valid case; tests break one thing at a time.
+std::string minimal_case(const std::string& rotor_extra = "", const std::string& rest = "") {
+  return "name: t\nrotor:\n  blades: 2\n  radius: 1.0\n  root_cutout: 0.2\n  airfoils:\n"
+         "    - {name: A, table: " + kCases + "airfoils/NACA23012_HART2.C81, camber_line: \"0012\"}\n"
+         "  stations:\n    r: [0.2, 1.0]\n    chord: [0.1, 0.1]\n    twist: [0, 0]\n" +
+         rotor_extra + "operating:\n  rpm: 1000\n" + rest;
+}
+
+TEST(CaseReader, ShippedCasesAreValid) {
+  for (const char* name : {"caradonna_tung_hover", "hart2_baseline", "helinoise_1333", "uh1h_hover"}) {
+    SCOPED_TRACE(name);
+    const LoadedCase lc = read_case(kCases + name + ".yaml");
+    EXPECT_EQ(lc.data.name, name);
+    EXPECT_GT(lc.data.rotor.radius, 0.0);
+  }
+}
+
+TEST(CaseReader, HartTwoValuesAreConvertedToSi) {
+  const Case c = read_case(kCases + "hart2_baseline.yaml").data;
+  EXPECT_EQ(c.rotor.blades, 4);
+  EXPECT_NEAR(c.operating.omega * c.rotor.radius / c.operating.speed_of_sound, 0.639, 0.001);
+  EXPECT_NEAR(c.operating.free_stream / (c.operating.omega * c.rotor.radius), 0.151, 0.001);
+  EXPECT_DOUBLE_EQ(c.rotor.precone, 2.5 * deg);
+  EXPECT_DOUBLE_EQ(c.discretisation.azimuth_step, 1.0 * deg);
+  ASSERT_TRUE(c.rotor.structure.has_value());
+  EXPECT_DOUBLE_EQ(c.rotor.structure->ei_lag.front(), 4710.0);
+  ASSERT_EQ(c.acoustics.observers.size(), 2u);
+  EXPECT_EQ(c.acoustics.observers[0].count_u * c.acoustics.observers[0].count_v, 221);
+}
+
+TEST(CaseReader, ResolvedCaseReadsBackToItself) {
+  const LoadedCase first = read_case(kCases + "hart2_baseline.yaml");
+  const auto resolved = write_temp("resolved.yaml", first.resolved_yaml());
+  const LoadedCase second = read_case(resolved.string());
+  EXPECT_EQ(first.resolved_yaml(), second.resolved_yaml());
+}
+
+TEST(CaseReader, OverridesApplyBeforeValidation) {
+  const auto f = write_temp("ok.yaml", minimal_case());
+  const Case c = read_case(f.string(), {"operating.pitch.collective=8", "wake.kernel=gaussian"}).data;
+  EXPECT_DOUBLE_EQ(c.operating.pitch.collective, 8.0 * deg);
+  EXPECT_EQ(c.wake.kernel, VortexKernel::gaussian);
+  expect_error<InputError>([&] { read_case(f.string(), {"operating.rpm=-5"}); },
+                           {"--set operating.rpm=-5", "operating.rpm", "positive"});
+}
+
+TEST(CaseReader, StationsMustIncrease) {
+  const auto f = write_temp("bad_r.yaml", minimal_case(
+      "", "").replace(minimal_case().find("r: [0.2, 1.0]"), 13, "r: [0.5, 0.4]"));
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"bad_r.yaml:9:", "rotor.stations.r", "strictly increasing", "item 2"});
+}
+
+TEST(CaseReader, StationListsMustMatchInLength) {
+  std::string text = minimal_case();
+  text.replace(text.find("chord: [0.1, 0.1]"), 17, "chord: [0.1, 0.1, 0.1]");
+  const auto f = write_temp("bad_len.yaml", text);
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"bad_len.yaml:10:", "rotor.stations.chord", "one value per station (2)",
+                            "3 values"});
+}
+
+TEST(CaseReader, UnknownAirfoilNameSuggestsAKnownOne) {
+  const auto f = write_temp("bad_af.yaml", minimal_case("    airfoil: [A, B]\n"));
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"rotor.stations.airfoil", "'B' at item 2", "names from rotor.airfoils"});
+}
+
+TEST(CaseReader, MissingTableFileIsNamed) {
+  std::string text = minimal_case();
+  text.replace(text.find("NACA23012_HART2.C81"), 19, "NOPE.C81");
+  const auto f = write_temp("bad_table.yaml", text);
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"bad_table.yaml:7:", "rotor.airfoils[0].table", "NOPE.C81", "does not exist"});
+}
+
+TEST(CaseReader, RotorSpeedExactlyOnce) {
+  const auto f = write_temp("two_speeds.yaml", minimal_case() + "  omega: 100\n");
+  expect_error<InputError>([&] { read_case(f.string()); }, {"exactly one of 'rpm'", "'omega'"});
+}
+
+TEST(CaseReader, WakeMustStartBeforeTheEnd) {
+  const auto f = write_temp("wake.yaml", minimal_case("", "schedule:\n  revolutions: 2\n"
+                                                          "  wake_start_revolution: 3\n"));
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"wake.yaml:16:", "schedule.wake_start_revolution", "found 3"});
+}
+
+TEST(CaseReader, ElasticNeedsStructure) {
+  const auto f = write_temp("elastic.yaml", minimal_case("", "elastic: true\n"));
+  expect_error<InputError>([&] { read_case(f.string()); }, {"elastic", "rotor.structure"});
+}
+
+TEST(CaseReader, UnknownTopLevelSectionIsRejected) {
+  const auto f = write_temp("extra.yaml", minimal_case("", "acoustic:\n  enabled: true\n"));
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"extra.yaml:14:1", "acoustic", "unknown key", "did you mean 'acoustics'"});
+}
+
+TEST(CaseReader, GridObserverNeedsThreeCoordinates) {
+  const auto f = write_temp("obs.yaml", minimal_case("", "acoustics:\n  enabled: true\n  observers:\n"
+      "    - {name: p, kind: point, position: [1, 2]}\n"));
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"obs.yaml:17:", "acoustics.observers[0].position", "three coordinates"});
+}
+
+}  // namespace
+}  // namespace rw
