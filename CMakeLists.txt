@@ -48,13 +48,13 @@ add_library(rw_warnings INTERFACE)
 target_compile_options(rw_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas>)
 
-# The build's identity for `rotorwake --version`.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE RW_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RW_GIT_REVISION)
-  set(RW_GIT_REVISION "unknown")
-endif()
+# The build's identity for `rotorwake --version`, refreshed at every build.
+set(RW_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(rw_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${RW_GENERATED_DIR}/rw_revision.hpp -P ${CMAKE_SOURCE_DIR}/cmake/write_revision.cmake
+  BYPRODUCTS ${RW_GENERATED_DIR}/rw_revision.hpp
+  COMMENT "Recording the git revision")
 
 enable_testing()
 add_subdirectory(common)
@@ -65,5 +65,5 @@ add_subdirectory(cpu)
 add_subdirectory(tests)
 add_subdirectory(perf)
 
-message(STATUS "rotorwake ${PROJECT_VERSION} (${RW_GIT_REVISION}), CUDA backend: ${RW_HAVE_CUDA}"
+message(STATUS "rotorwake ${PROJECT_VERSION}, CUDA backend: ${RW_HAVE_CUDA}"
                " (architectures ${CMAKE_CUDA_ARCHITECTURES})")

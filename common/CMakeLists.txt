@@ -6,9 +6,6 @@ target_include_directories(rw_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rw_common
   PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE rw_warnings)
-target_compile_definitions(rw_common PRIVATE
-  RW_GIT_REVISION="${RW_GIT_REVISION}" RW_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  RW_VERSION="${PROJECT_VERSION}")
 set_target_properties(rw_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Header-only view of common/ for CUDA translation units (no yaml-cpp, no Eigen in nvcc).

@@ -1,5 +1,7 @@
 #include <cuda_runtime.h>
 
+#include <string>
+
 #include "common/backend.hpp"
 
 namespace rw {
@@ -11,7 +13,9 @@ const CudaDeviceInfo& cuda_device_info() {
     int count = 0;
     const cudaError_t err = cudaGetDeviceCount(&count);
     if (err != cudaSuccess) {
-      i.error = cudaGetErrorString(err);
+      i.error = (err == cudaErrorInsufficientDriver || err == cudaErrorNoDevice)
+                    ? std::string("no NVIDIA GPU or driver on this machine: ") + cudaGetErrorString(err)
+                    : std::string(cudaGetErrorString(err));
       cudaGetLastError();  // clear the sticky error so later queries start clean
       return i;
     }

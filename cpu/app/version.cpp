@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "common/backend.hpp"
+#include "rw_revision.hpp"
 
 namespace rw::app {
 
