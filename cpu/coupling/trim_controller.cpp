@@ -1,0 +1,51 @@
+#include "trim_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rw::coupling {
+
+TrimController::TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
+                               double tolerance, double moment_scale, double max_step_rad)
+    : m_target(target.vec()),
+      m_controls(start),
+      m_jacobian(std::move(jacobian)),
+      m_tolerance(tolerance),
+      m_moment_scale(moment_scale),
+      m_max_step(max_step_rad) {}
+
+double TrimController::scaled_residual(const RotorResponse& r) const {
+  const Eigen::Vector3d d = r.vec() - m_target;
+  const double t = std::abs(d[0]) / std::max(std::abs(m_target[0]), 1e-30);
+  const double m = std::max(std::abs(d[1]), std::abs(d[2])) / m_moment_scale;
+  return std::max(t, m) / m_tolerance;
+}
+
+TrimControls TrimController::update(const RotorResponse& measured) {
+  const Eigen::Vector3d x = m_controls.vec(), f = measured.vec();
+  const double res = scaled_residual(measured);
+  m_history.push_back({int(m_history.size()), m_controls, measured, res});
+  if (res < 1.0) {
+    m_converged = true;
+    return m_controls;
+  }
+  m_converged = false;
+  if (m_have_previous) {
+    // Broyden's "good" update: the secant condition J dx = df along the last step only.
+    const Eigen::Vector3d dx = x - m_prev_x, df = f - m_prev_f;
+    const double dx2 = dx.squaredNorm();
+    if (dx2 > 1e-16) m_jacobian += ((df - m_jacobian * dx) * dx.transpose()) / dx2;
+  }
+  m_prev_x = x;
+  m_prev_f = f;
+  m_have_previous = true;
+  Eigen::Vector3d step = m_jacobian.fullPivLu().solve(m_target - f);
+  // Limit the change of pitch per update: the wake needs time to follow, and a wrong early
+  // Jacobian must not throw the rotor into stall.
+  const double largest = step.cwiseAbs().maxCoeff();
+  if (largest > m_max_step) step *= m_max_step / largest;
+  m_controls = TrimControls::from(x + step);
+  return m_controls;
+}
+
+}  // namespace rw::coupling

@@ -1,0 +1,60 @@
+#pragma once
+// Trim of collective and cyclic pitch to a target thrust and hub roll and pitch moments.
+//
+// Each evaluation of the rotor is expensive (at least one revolution of the coupled solution), so
+// the controller is a damped Newton iteration whose Jacobian starts from an estimate (finite
+// differences or a blade-element model) and is refined by Broyden's rank-one update after every
+// revolution: no extra evaluations are spent on the Jacobian once trim is under way.
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace rw::coupling {
+
+struct TrimControls {
+  double collective = 0.0, cyclic_cos = 0.0, cyclic_sin = 0.0;  // rad
+  Eigen::Vector3d vec() const { return {collective, cyclic_cos, cyclic_sin}; }
+  static TrimControls from(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
+};
+
+struct RotorResponse {
+  double thrust = 0.0, roll_moment = 0.0, pitch_moment = 0.0;  // N, N m, N m
+  Eigen::Vector3d vec() const { return {thrust, roll_moment, pitch_moment}; }
+};
+
+struct TrimRecord {
+  int iteration;
+  TrimControls controls;
+  RotorResponse response;
+  double residual;  // scaled, see TrimController::scaled_residual
+};
+
+class TrimController {
+ public:
+  // jacobian: d(thrust, roll, pitch) / d(collective, cyclic_cos, cyclic_sin), SI per rad.
+  // moment_scale: N m that counts as much as the thrust tolerance times the target thrust
+  // (typically thrust target times rotor radius).
+  TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
+                 double tolerance, double moment_scale, double max_step_rad = 2.0 * 0.0174533);
+
+  // Feeds the response to the current controls; returns the next controls to fly.
+  TrimControls update(const RotorResponse& measured);
+
+  bool converged() const { return m_converged; }
+  const TrimControls& controls() const { return m_controls; }
+  const std::vector<TrimRecord>& history() const { return m_history; }
+  // max(|dT| / T*, |dMx| / scale, |dMy| / scale) / tolerance: below 1 means trimmed.
+  double scaled_residual(const RotorResponse& r) const;
+
+ private:
+  Eigen::Vector3d m_target;
+  TrimControls m_controls;
+  Eigen::Matrix3d m_jacobian;
+  double m_tolerance, m_moment_scale, m_max_step;
+  bool m_converged = false;
+  bool m_have_previous = false;
+  Eigen::Vector3d m_prev_x, m_prev_f;
+  std::vector<TrimRecord> m_history;
+};
+
+}  // namespace rw::coupling
