@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev googletest   # unit and verification tests through CTest
   libbenchmark-dev       # perf/ benchmarks
   python3-matplotlib python3-numpy python3-h5py  # plotting helpers, reference-data conversion
+  python3-vtk9           # tests read the .vtp/.pvd output with VTK's own XML reader
 )
 missing=()
 for p in "${packages[@]}"; do
