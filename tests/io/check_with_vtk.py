@@ -81,10 +81,12 @@ def check_vtp(e):
         check(False, f"{path}: no points read")
     elif e["points"] > 0:
         data = pd.GetPoints().GetData()
-        check(data.GetDataType() == (vtkConstants.VTK_FLOAT if float32 else vtkConstants.VTK_DOUBLE),
+        want_type = vtkConstants.VTK_FLOAT if float32 else vtkConstants.VTK_DOUBLE
+        check(data.GetDataType() == want_type,
               f"{path}: point coordinate type {data.GetDataTypeAsString()}")
         compare(path, "Points", vtk_to_numpy(data), e["coordinates"], float32)
-    for kind, attributes in (("point_arrays", pd.GetPointData()), ("cell_arrays", pd.GetCellData())):
+    for kind, attributes in (("point_arrays", pd.GetPointData()),
+                             ("cell_arrays", pd.GetCellData())):
         names = [attributes.GetArrayName(k) for k in range(attributes.GetNumberOfArrays())]
         check(names == [a["name"] for a in e[kind]], f"{path}: {kind} {names}")
         for a in e[kind]:
@@ -107,7 +109,8 @@ def check_pvd(e):
     data_sets = collections[0].findall("DataSet") if collections else []
     check(len(data_sets) == len(e["entries"]), f"{path}: {len(data_sets)} data sets")
     for got, want in zip(data_sets, e["entries"]):
-        check(float(got.get("timestep")) == want["timestep"], f"{path}: timestep {got.get('timestep')}")
+        check(float(got.get("timestep")) == want["timestep"],
+              f"{path}: timestep {got.get('timestep')}")
         check(int(got.get("part")) == want["part"], f"{path}: part {got.get('part')}")
         check(got.get("file") == want["file"], f"{path}: file {got.get('file')}")
         target = os.path.join(os.path.dirname(path), got.get("file"))
