@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "airfoil_table.hpp"
 #include "error.hpp"
 #include "units.hpp"
 
@@ -73,6 +74,7 @@ void read_airfoils(MapReader& rotor, const std::filesystem::path& case_dir, Roto
     s.name = a.text("name");
     s.table = a.existing_file("table", case_dir.string(),
                               "a C81 airfoil table file (path relative to the case file)");
+    AirfoilTable::read_c81(s.table.string());  // a malformed table is reported now, not mid-run
     s.camber_line = a.text("camber_line");
     const bool naca4 = s.camber_line.size() == 4, naca5 = s.camber_line.size() == 5;
     if (!(naca4 || naca5) ||

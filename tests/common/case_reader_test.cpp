@@ -92,6 +92,15 @@ TEST(CaseReader, MissingTableFileIsNamed) {
                            {"bad_table.yaml:7:", "rotor.airfoils[0].table", "NOPE.C81", "does not exist"});
 }
 
+TEST(CaseReader, MalformedTableIsReportedAtValidation) {
+  const auto table = write_temp("broken.C81", "NACA BROKEN                    0102\n");
+  std::string text = minimal_case();
+  text.replace(text.find(kCases + "airfoils/NACA23012_HART2.C81"),
+               (kCases + "airfoils/NACA23012_HART2.C81").size(), table.string());
+  const auto f = write_temp("broken_table.yaml", text);
+  expect_error<InputError>([&] { read_case(f.string()); }, {"broken.C81:"});
+}
+
 TEST(CaseReader, RotorSpeedExactlyOnce) {
   const auto f = write_temp("two_speeds.yaml", minimal_case() + "  omega: 100\n");
   expect_error<InputError>([&] { read_case(f.string()); }, {"exactly one of 'rpm'", "'omega'"});
