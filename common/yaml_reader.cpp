@@ -211,83 +211,52 @@ YAML::Node MapReader::scalar_node(const std::string& key, const std::string& exp
   return n;
 }
 
-double MapReader::number(const std::string& key, Unit u, Bound b, std::optional<double> fallback) {
+void MapReader::missing(const std::string& key, const std::string& expected) const {
+  throw InputError(where() + ": " + (m_path.empty() ? "case" : m_path) +
+                   ": missing required key '" + key + "' (" + expected + ")");
+}
+
+template <class T>
+T MapReader::scalar(const std::string& key, const std::string& expected,
+                    const std::optional<T>& fallback) {
   note_read(key);
-  const std::string expected = b.describe() + (u.label[0] ? std::string(" (") + u.label + ")" : "");
   const YAML::Node n = scalar_node(key, expected);
-  double v;
   if (!n.IsDefined() || n.IsNull()) {
-    if (!fallback)
-      throw InputError(where() + ": " + (m_path.empty() ? "case" : m_path) +
-                       ": missing required key '" + key + "' (" + expected + ")");
-    v = *fallback;
-  } else {
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, expected, describe_node(n));
-    }
+    if (!fallback) missing(key, expected);
+    return *fallback;
   }
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(key, expected, describe_node(n));
+  }
+}
+
+double MapReader::number(const std::string& key, Unit u, Bound b, std::optional<double> fallback) {
+  const std::string expected = b.describe() + (u.label[0] ? std::string(" (") + u.label + ")" : "");
+  const double v = scalar<double>(key, expected, fallback);
   if (!b.admits(v)) fail(key, expected, format_number(v));
   record(key, format_number(v), u.label);
   return v * u.to_si;
 }
 
 int MapReader::integer(const std::string& key, int lo, int hi, std::optional<int> fallback) {
-  note_read(key);
   const std::string expected =
       "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  const YAML::Node n = scalar_node(key, expected);
-  long v;
-  if (!n.IsDefined() || n.IsNull()) {
-    if (!fallback)
-      throw InputError(where() + ": " + (m_path.empty() ? "case" : m_path) +
-                       ": missing required key '" + key + "' (" + expected + ")");
-    v = *fallback;
-  } else {
-    try {
-      v = n.as<long>();
-    } catch (const YAML::Exception&) {
-      fail(key, expected, describe_node(n));
-    }
-  }
+  const long v = scalar<long>(key, expected, fallback ? std::optional<long>(*fallback) : std::nullopt);
   if (v < lo || v > hi) fail(key, expected, std::to_string(v));
   record(key, std::to_string(v), "");
   return int(v);
 }
 
 bool MapReader::flag(const std::string& key, std::optional<bool> fallback) {
-  note_read(key);
-  const YAML::Node n = scalar_node(key, "true or false");
-  bool v;
-  if (!n.IsDefined() || n.IsNull()) {
-    if (!fallback)
-      throw InputError(where() + ": " + m_path + ": missing required key '" + key +
-                       "' (true or false)");
-    v = *fallback;
-  } else {
-    try {
-      v = n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(key, "true or false", describe_node(n));
-    }
-  }
+  const bool v = scalar<bool>(key, "true or false", fallback);
   record(key, v ? "true" : "false", "");
   return v;
 }
 
 std::string MapReader::text(const std::string& key, std::optional<std::string> fallback) {
-  note_read(key);
-  const YAML::Node n = scalar_node(key, "a string");
-  std::string v;
-  if (!n.IsDefined() || n.IsNull()) {
-    if (!fallback)
-      throw InputError(where() + ": " + (m_path.empty() ? "case" : m_path) +
-                       ": missing required key '" + key + "' (a string)");
-    v = *fallback;
-  } else {
-    v = n.Scalar();
-  }
+  const std::string v = scalar<std::string>(key, "a string", fallback);
   record(key, quote(v), "");
   return v;
 }
@@ -296,17 +265,7 @@ std::string MapReader::choice(const std::string& key, const std::vector<std::str
                               std::optional<std::string> fallback) {
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  note_read(key);
-  const YAML::Node n = scalar_node(key, "one of " + list);
-  std::string v;
-  if (!n.IsDefined() || n.IsNull()) {
-    if (!fallback)
-      throw InputError(where() + ": " + m_path + ": missing required key '" + key + "' (one of " +
-                       list + ")");
-    v = *fallback;
-  } else {
-    v = n.Scalar();
-  }
+  const std::string v = scalar<std::string>(key, "one of " + list, fallback);
   if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
     const std::string hint = closest_match(v, choices);
     fail(key, "one of " + list, "'" + v + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
@@ -323,9 +282,7 @@ std::vector<double> MapReader::numbers(const std::string& key, Unit u, Bound b,
   const YAML::Node n = lookup(key);
   std::vector<double> v;
   if (!n.IsDefined() || n.IsNull()) {
-    if (!fallback)
-      throw InputError(where() + ": " + m_path + ": missing required key '" + key + "' (" +
-                       expected + ")");
+    if (!fallback) missing(key, expected);
     v = *fallback;
   } else {
     if (!n.IsSequence()) fail(key, expected, describe_node(n));
@@ -351,8 +308,7 @@ std::string MapReader::existing_file(const std::string& key, const std::string& 
                                      const std::string& what) {
   note_read(key);
   const YAML::Node n = scalar_node(key, what);
-  if (!n.IsDefined() || n.IsNull())
-    throw InputError(where() + ": " + m_path + ": missing required key '" + key + "' (" + what + ")");
+  if (!n.IsDefined() || n.IsNull()) missing(key, what);
   const std::filesystem::path given = n.Scalar();
   const std::filesystem::path full =
       std::filesystem::weakly_canonical(given.is_absolute() ? given : base_dir / given);
@@ -368,9 +324,7 @@ std::vector<std::string> MapReader::texts(const std::string& key,
   const YAML::Node n = lookup(key);
   std::vector<std::string> v;
   if (!n.IsDefined() || n.IsNull()) {
-    if (!fallback)
-      throw InputError(where() + ": " + m_path + ": missing required key '" + key +
-                       "' (a list of strings)");
+    if (!fallback) missing(key, "a list of strings");
     v = *fallback;
   } else {
     if (!n.IsSequence()) fail(key, "a list of strings", describe_node(n));

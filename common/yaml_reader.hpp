@@ -127,6 +127,10 @@ class MapReader {
   YAML::Node lookup(const std::string& key) const;
   YAML::Node scalar_node(const std::string& key, const std::string& expected) const;
   void record(const std::string& key, std::string value, std::string comment);
+  [[noreturn]] void missing(const std::string& key, const std::string& expected) const;
+  // A scalar of type T, or the fallback when absent; missing() when absent without one.
+  template <class T>
+  T scalar(const std::string& key, const std::string& expected, const std::optional<T>& fallback);
   void note_read(const std::string& key);
 
   YAML::Node m_node;
