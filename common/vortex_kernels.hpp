@@ -72,7 +72,8 @@ RW_HD T wl_f(T r2, T s2) {
 //   2f' = [sqrt(2/pi) exp(-rho^2/2) / sigma^3 - 3 f] / |r|^2
 // Both lose all digits to cancellation as rho -> 0, so below rho^2 = 1 they come from the series
 //   f = sqrt(2/pi) / sigma^3 sum_k (-1/2)^k rho^(2k) / (k! (2k+3)),
-// 9 terms (truncation below 2^-27 relative for rho^2 < 1). fp is returned with the same -1/3
+// 9 terms: truncation below 1e-9 relative in f and 3e-8 in f' for rho^2 < 1, under FP32's
+// 6e-8, which is the precision the kernels run in. fp is returned with the same -1/3
 // scaling as the WL kernel, i.e. fp = 2f' / kWlFprimeScale, so one finish_* serves both.
 template <class T>
 RW_HD void gaussian_factors(T r2, T sigma, T& f, T& fp) {

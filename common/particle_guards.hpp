@@ -1,0 +1,45 @@
+#pragma once
+// Blow-up guards of the particle engine, shared by every backend: a step whose result has NaN or
+// Inf, a strength above the absolute bound, strength growth beyond the per-step factor, or a
+// particle beyond the distance bound stops the run with a DivergenceError that says which and
+// where.
+#include <cstdio>
+#include <string>
+
+#include "common/error.hpp"
+#include "common/particle_types.hpp"
+
+namespace rw::particles {
+
+inline void check_guards(const ParticleDiagnostics& d, const ParticleOptions& o,
+                         double max_alpha_before, double time_s, double dt_s) {
+  char when[96];
+  std::snprintf(when, sizeof when, "vortex-particle step from t = %.6g s (dt = %.3g s)", time_s,
+                dt_s);
+  const std::string w(when);
+  if (d.non_finite > 0)
+    throw DivergenceError(w + ": " + std::to_string(d.non_finite) + " of " +
+                          std::to_string(d.count) +
+                          " particles have a NaN or Inf position, strength or core size; reduce "
+                          "the time step or enlarge the cores");
+  char buf[256];
+  if (d.max_alpha > o.max_alpha_m3_s) {
+    std::snprintf(buf, sizeof buf, ": max |alpha| = %.3g m^3/s exceeds the bound %.3g m^3/s",
+                  d.max_alpha, o.max_alpha_m3_s);
+    throw DivergenceError(w + buf);
+  }
+  if (max_alpha_before > 0.0 && d.max_alpha > o.max_alpha_growth_per_step * max_alpha_before) {
+    std::snprintf(buf, sizeof buf,
+                  ": max |alpha| grew from %.3g to %.3g m^3/s in one step (bound: factor %.3g); "
+                  "the stretching term is unstable at this time step",
+                  max_alpha_before, d.max_alpha, o.max_alpha_growth_per_step);
+    throw DivergenceError(w + buf);
+  }
+  if (d.max_distance > o.max_distance_m) {
+    std::snprintf(buf, sizeof buf, ": a particle is %.3g m from the origin (bound %.3g m)",
+                  d.max_distance, o.max_distance_m);
+    throw DivergenceError(w + buf);
+  }
+}
+
+}  // namespace rw::particles

@@ -1,0 +1,11 @@
+// Linked only into builds without the CUDA backend: the CUDA particle engine is then an Error.
+#include "common/error.hpp"
+#include "common/particle_engine.hpp"
+
+namespace rw::particles {
+std::unique_ptr<ParticleEngine> make_cuda_particle_engine(const ParticleOptions&) {
+  throw Error(
+      "vortex-particle engine: this build has no CUDA backend (nvcc was not found when it "
+      "was configured); use the cpu backend");
+}
+}  // namespace rw::particles

@@ -1,0 +1,193 @@
+// OpenMP all-pairs sums. Targets are spread over threads in chunks; for one target the loop over
+// all sources is an `omp simd` reduction over FP32 SoA arrays, compiled three times
+// (target_clones: AVX-512, AVX2+FMA, baseline SSE2) and picked at load time for the CPU at hand,
+// so the build needs no -march flag. The file is built with -ffp-contract=fast (a*b+c fused, no
+// reassociation beyond the simd reduction the pragma allows; not -ffast-math).
+//
+// Why FP32 is enough: particle strengths and positions carry ~1e-3 discretisation error already;
+// a sum of N terms in FP32 has a relative rounding error ~ sqrt(N) * 6e-8 (about 6e-5 at N = 1e6,
+// pairwise-like in the simd lanes), measured against the FP64 reference in the tests.
+#include "cpu/particles/pair_interactions.hpp"
+
+#include <omp.h>
+
+#include "common/vortex_kernels.hpp"
+
+namespace rw::particles::cpu {
+namespace {
+
+// Sums over all sources for one target (alpha_t unused in velocity and gradient modes).
+// out: U[3], then A[3] and G[3] (stretching) or A[3] and M[9] (gradient).
+template <Kernel K, PairMode M>
+[[gnu::always_inline]] inline void target_sums(const SourceArrays& s, float tx, float ty, float tz,
+                                               float atx, float aty, float atz, float* out) {
+  float Ux = 0, Uy = 0, Uz = 0, Ax = 0, Ay = 0, Az = 0, Gx = 0, Gy = 0, Gz = 0;
+  float M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0, M6 = 0, M7 = 0, M8 = 0;
+  const float* __restrict sx = s.x;
+  const float* __restrict sy = s.y;
+  const float* __restrict sz = s.z;
+  const float* __restrict sax = s.alpha_x;
+  const float* __restrict say = s.alpha_y;
+  const float* __restrict saz = s.alpha_z;
+  const float* __restrict ssg = s.sigma;
+  const std::size_t n = s.count;
+#pragma omp simd reduction(+ : Ux, Uy, Uz, Ax, Ay, Az, Gx, Gy, Gz, M0, M1, M2, M3, M4, M5, M6, \
+                               M7, M8)
+  for (std::size_t q = 0; q < n; ++q) {
+    const Vec3f r{tx - sx[q], ty - sy[q], tz - sz[q]};
+    const Vec3f a{sax[q], say[q], saz[q]};
+    const float r2 = dot(r, r);
+    float f, fp;
+    if constexpr (K == Kernel::winckelmans_leonard) {
+      wl_factors(r2, ssg[q] * ssg[q], f, fp);
+    } else {
+      gaussian_factors(r2, ssg[q], f, fp);
+    }
+    const Vec3f c = cross(r, a);
+    Ux += f * c.x;
+    Uy += f * c.y;
+    Uz += f * c.z;
+    if constexpr (M != PairMode::velocity) {
+      Ax += f * a.x;
+      Ay += f * a.y;
+      Az += f * a.z;
+    }
+    if constexpr (M == PairMode::transposed) {
+      const float h = fp * (atx * c.x + aty * c.y + atz * c.z);
+      Gx += h * r.x;
+      Gy += h * r.y;
+      Gz += h * r.z;
+    } else if constexpr (M == PairMode::classical) {
+      const float h = fp * (atx * r.x + aty * r.y + atz * r.z);
+      Gx += h * c.x;
+      Gy += h * c.y;
+      Gz += h * c.z;
+    } else if constexpr (M == PairMode::gradient) {
+      const Vec3f qv = fp * r;
+      M0 += c.x * qv.x;
+      M1 += c.x * qv.y;
+      M2 += c.x * qv.z;
+      M3 += c.y * qv.x;
+      M4 += c.y * qv.y;
+      M5 += c.y * qv.z;
+      M6 += c.z * qv.x;
+      M7 += c.z * qv.y;
+      M8 += c.z * qv.z;
+    }
+  }
+  out[0] = Ux;
+  out[1] = Uy;
+  out[2] = Uz;
+  out[3] = Ax;
+  out[4] = Ay;
+  out[5] = Az;
+  out[6] = Gx;
+  out[7] = Gy;
+  out[8] = Gz;
+  out[9] = M0;
+  out[10] = M1;
+  out[11] = M2;
+  out[12] = M3;
+  out[13] = M4;
+  out[14] = M5;
+  out[15] = M6;
+  out[16] = M7;
+  out[17] = M8;
+  (void)atx;
+  (void)aty;
+  (void)atz;
+}
+
+template <Kernel K, PairMode M>
+[[gnu::always_inline]] inline void target_range(const SourceArrays& s, const TargetArrays& t,
+                                                const PairOutputs& o, std::size_t begin,
+                                                std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const bool has_alpha = t.alpha_x != nullptr;
+    const Vec3f at = has_alpha ? Vec3f{t.alpha_x[i], t.alpha_y[i], t.alpha_z[i]} : Vec3f{};
+    float sum[18];
+    target_sums<K, M>(s, t.x[i], t.y[i], t.z[i], at.x, at.y, at.z, sum);
+    const Vec3f u = finish_velocity(Vec3f{sum[0], sum[1], sum[2]});
+    o.u[i] += u.x;
+    o.v[i] += u.y;
+    o.w[i] += u.z;
+    const PairSums<float> ps{
+        {sum[0], sum[1], sum[2]}, {sum[3], sum[4], sum[5]}, {sum[6], sum[7], sum[8]}};
+    if constexpr (M == PairMode::transposed || M == PairMode::classical) {
+      const Vec3f da =
+          M == PairMode::transposed ? finish_transposed(ps, at) : finish_classical(ps, at);
+      o.dalpha_x[i] += da.x;
+      o.dalpha_y[i] += da.y;
+      o.dalpha_z[i] += da.z;
+    } else if constexpr (M == PairMode::gradient) {
+      float g[9];
+      finish_gradient(sum + 9, ps.A, g);
+      for (int k = 0; k < 9; ++k) o.grad[k][i] += g[k];
+    }
+  }
+}
+
+// One clone per instruction set; the loader's resolver picks one (GCC function multiversioning).
+#define RW_PARTICLE_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+
+RW_PARTICLE_CLONES void wl_range(PairMode m, const SourceArrays& s, const TargetArrays& t,
+                                 const PairOutputs& o, std::size_t b, std::size_t e) {
+  constexpr Kernel K = Kernel::winckelmans_leonard;
+  switch (m) {
+    case PairMode::velocity:
+      target_range<K, PairMode::velocity>(s, t, o, b, e);
+      break;
+    case PairMode::transposed:
+      target_range<K, PairMode::transposed>(s, t, o, b, e);
+      break;
+    case PairMode::classical:
+      target_range<K, PairMode::classical>(s, t, o, b, e);
+      break;
+    case PairMode::gradient:
+      target_range<K, PairMode::gradient>(s, t, o, b, e);
+      break;
+  }
+}
+
+RW_PARTICLE_CLONES void gaussian_range(PairMode m, const SourceArrays& s, const TargetArrays& t,
+                                       const PairOutputs& o, std::size_t b, std::size_t e) {
+  constexpr Kernel K = Kernel::gaussian;
+  switch (m) {
+    case PairMode::velocity:
+      target_range<K, PairMode::velocity>(s, t, o, b, e);
+      break;
+    case PairMode::transposed:
+      target_range<K, PairMode::transposed>(s, t, o, b, e);
+      break;
+    case PairMode::classical:
+      target_range<K, PairMode::classical>(s, t, o, b, e);
+      break;
+    case PairMode::gradient:
+      target_range<K, PairMode::gradient>(s, t, o, b, e);
+      break;
+  }
+}
+
+}  // namespace
+
+void pair_interactions(Kernel kernel, PairMode mode, const SourceArrays& sources,
+                       const TargetArrays& targets, const PairOutputs& out) {
+  if (targets.count == 0 || sources.count == 0) return;
+  // Chunks of 32 targets: enough of them to balance threads, each long enough (32 N pairs) that
+  // scheduling costs nothing.
+  constexpr std::size_t chunk = 32;
+  const std::ptrdiff_t chunks = std::ptrdiff_t((targets.count + chunk - 1) / chunk);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
+    const std::size_t b = std::size_t(c) * chunk;
+    const std::size_t e = b + chunk < targets.count ? b + chunk : targets.count;
+    if (kernel == Kernel::winckelmans_leonard) {
+      wl_range(mode, sources, targets, out, b, e);
+    } else {
+      gaussian_range(mode, sources, targets, out, b, e);
+    }
+  }
+}
+
+}  // namespace rw::particles::cpu

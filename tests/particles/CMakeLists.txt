@@ -1,0 +1,1 @@
+rw_add_test(particle_tests SOURCES test_kernels.cpp LIBS rw_particles rw_particles_reference)
