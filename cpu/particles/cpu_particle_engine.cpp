@@ -97,7 +97,7 @@ class CpuParticleEngine final : public ParticleEngine {
         float* __restrict y = m_state[f].data();
         float* __restrict dq = m_dq[f].data();
         const float* __restrict r = m_rhs[f].data();
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if (n > 200000)
         for (std::size_t i = 0; i < n; ++i) {
           dq[i] = A * dq[i] + h * r[i];
           y[i] += B * dq[i];

@@ -178,7 +178,10 @@ void pair_interactions(Kernel kernel, PairMode mode, const SourceArrays& sources
   // scheduling costs nothing.
   constexpr std::size_t chunk = 32;
   const std::ptrdiff_t chunks = std::ptrdiff_t((targets.count + chunk - 1) / chunk);
-#pragma omp parallel for schedule(dynamic, 1)
+  // Below ~1e6 pairs (about a millisecond on one core) threads cost more than they save,
+  // especially on a loaded machine where waking them takes longer than the work.
+  const bool parallel = double(targets.count) * double(sources.count) > 1e6;
+#pragma omp parallel for schedule(dynamic, 1) if (parallel)
   for (std::ptrdiff_t c = 0; c < chunks; ++c) {
     const std::size_t b = std::size_t(c) * chunk;
     const std::size_t e = b + chunk < targets.count ? b + chunk : targets.count;

@@ -1,0 +1,204 @@
+// Thin vortex rings discretised by particles: self-induced speed against the thin-ring formula,
+// conservation while a ring travels two radii, and two leapfrogging coaxial rings.
+#include <cmath>
+#include <numbers>
+
+#include "tests/particles/engine_fixture.hpp"
+#include "tests/particles/particle_clouds.hpp"
+
+namespace rw::particles::test {
+namespace {
+
+class VortexRings : public EngineTest {};
+
+constexpr double kPi = std::numbers::pi;
+
+// What the discretisation represents. One circle of overlapping particles (spacing h <= sigma/2)
+// is a regularised vortex filament, and each particle moves with the smoothed velocity at the
+// filament's centreline. For a kernel f(r^2) = q(|r|/sigma) / |r|^3 the centreline speed of a thin
+// ring is U = Gamma / (4 pi R) (ln(8R/sigma) - C) + O((sigma/R)^2 ln(R/sigma)), and two kernels
+// differ by C2 - C1 = int_0^inf (q1 - q2)(rho) / rho drho (the local integral along the filament;
+// the far field is the same). The Rosenhead-Moore kernel q = rho^3 / (rho^2 + 1)^(3/2) has C = 1
+// (Saffman, Vortex Dynamics, 1992, section 11.2); W&L's q_WL = q_RM + 3/2 rho^3 / (rho^2+1)^(5/2)
+// adds int 3/2 rho^2 / (rho^2+1)^(5/2) = 1/2 to the speed, so
+//   C_WL = 1/2  (the hollow-core value, with a = sigma).
+// The Gaussian's C follows from the same integral, evaluated here by quadrature (no engine code):
+//   C_G = 1/2 + int_0^inf (q_WL - q_G) / rho drho,  q_G = erf(rho/sqrt2) - sqrt(2/pi) rho e^(-rho^2/2).
+// (The energy-based constants of Saffman's formula for the cores these kernels smear, 5/12 for
+// W&L and 0.558 with a = sqrt2 sigma for the Gaussian, describe a ring whose core can deform; a
+// single row of particles cannot, and moves at its centreline speed.)
+double constant_wl() { return 0.5; }
+double constant_gaussian() {
+  // Composite Simpson on rho in [0, 60] with 600000 intervals in double: the integrand is smooth,
+  // O(rho^2) at 0 and O(rho^-5) beyond (tail < 1e-8); error << 1e-10.
+  const auto q_wl = [](double r) { return r * r * r * (r * r + 2.5) / std::pow(r * r + 1.0, 2.5); };
+  const auto q_g = [](double r) {
+    return std::erf(r / std::sqrt(2.0)) - std::sqrt(2.0 / kPi) * r * std::exp(-0.5 * r * r);
+  };
+  const int n = 600000;
+  const double b = 60.0, h = b / n;
+  double s = 0.0;
+  for (int i = 1; i <= n; ++i) {
+    const double r = i * h;
+    const double v = (q_wl(r) - q_g(r)) / r;
+    s += (i == n ? 1.0 : (i % 2 ? 4.0 : 2.0)) * v;
+  }
+  return 0.5 + s * h / 3.0;
+}
+
+double ring_speed_formula(double gamma, double R, double sigma, double C) {
+  return gamma / (4.0 * kPi * R) * (std::log(8.0 * R / sigma) - C);
+}
+
+// Mean axial velocity of the ring's particles from one right-hand side evaluation.
+double measured_speed(ParticleEngine& e) {
+  std::vector<Vec3f> u, da;
+  e.evaluate_rhs(0.0, {}, u, da);
+  double s = 0.0;
+  for (const auto& v : u) s += v.z;
+  return s / double(u.size());
+}
+
+// Error of the constant, dC = (4 pi R / Gamma) |U_measured - U_formula|, for sigma/R = 0.2, 0.1,
+// 0.05 (h = sigma/4, so the sum along the ring is converged to ~1e-5 in C): the formula neglects
+// terms O((sigma/R)^2 ln(R/sigma)) (Fraenkel, J. Fluid Mech. 51, 1972), so dC must fall about 4x
+// per halving: observed order within [1.8, 2.2]. At sigma/R = 0.05 dC must be below 1e-3 (W&L
+// 2.4e-4, Gaussian 4.7e-4; relative speed errors 5e-5 and 1.2e-4), against 4e-3 at sigma/R = 0.2:
+// the tolerance tightens with the refinement.
+TEST_P(VortexRings, ThinRingSpeedConvergesToFormula) {
+  for (Kernel k : {Kernel::winckelmans_leonard, Kernel::gaussian}) {
+    const double C = k == Kernel::winckelmans_leonard ? constant_wl() : constant_gaussian();
+    const double R = 1.0, gamma = 1.0;
+    double err[3];
+    for (int level = 0; level < 3; ++level) {
+      const double sigma = 0.2 / double(1 << level);
+      const std::size_t n = std::size_t(std::ceil(2.0 * kPi * R / (0.25 * sigma)));
+      ParticleOptions o;
+      o.kernel = k;
+      auto e = make(o);
+      ParticleArrays a;
+      add_ring(a, R, gamma, sigma, n, 0.0, 0);
+      e->append(a.view());
+      const double U = ring_speed_formula(gamma, R, sigma, C);
+      err[level] = 4.0 * kPi * R / gamma * std::abs(measured_speed(*e) - U);
+    }
+    for (int level = 0; level < 2; ++level) {
+      const double order = std::log2(err[level] / err[level + 1]);
+      EXPECT_GT(order, 1.8) << "kernel " << int(k) << " errors " << err[level] << " "
+                            << err[level + 1];
+      EXPECT_LT(order, 2.2) << "kernel " << int(k) << " errors " << err[level] << " "
+                            << err[level + 1];
+    }
+    EXPECT_LT(err[2], 1e-3) << "kernel " << int(k);
+  }
+}
+
+// The ring travels two radii (R = 1 m, Gamma = 1 m^2/s, sigma = 0.1 m, 252 particles, Heun,
+// dt = 0.01 s: the in-core rotation rate ~ Gamma / (pi sigma^2) = 32 1/s makes dt = 0.05 s
+// unstable for the stretching term, which the growth guard reports). Transposed stretching conserves sum(alpha) exactly in exact arithmetic; in FP32
+// each step adds rounding ~1e-7 of the largest |alpha| per particle sum, so |sum alpha| must stay
+// below 1e-5 of sum|alpha| (it starts at ~1e-8: the ring is closed). Linear impulse
+// I = pi R^2 Gamma e_z holds to 1e-4 relative: the ring is a relative equilibrium, its radius only
+// drifts by the integrator's O(dt^2) error and FP32 rounding. The distance travelled matches
+// U_formula * t to 2e-3 (the formula's O((sigma/R)^2) error at sigma/R = 0.1, see above).
+TEST_P(VortexRings, RingTravellingTwoRadiiConservesInvariants) {
+  const double R = 1.0, gamma = 1.0, sigma = 0.1;
+  auto e = make();
+  ParticleArrays a;
+  add_ring(a, R, gamma, sigma, 252, 0.0, 0);
+  e->append(a.view());
+  double abs_sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) abs_sum += norm(a.alpha(i));
+  const ParticleDiagnostics d0 = e->diagnostics(true);
+  const double U = ring_speed_formula(gamma, R, sigma, constant_wl());
+  const double dt = 0.01;
+  const int steps = int(std::ceil(2.0 * R / U / dt));
+  ParticleDiagnostics d;
+  for (int s = 0; s < steps; ++s) d = e->step(dt, s * dt, {});
+  const ParticleDiagnostics d1 = e->diagnostics(true);
+  EXPECT_LT(norm(d.total_vorticity), 1e-5 * abs_sum);
+  const double I = kPi * R * R * gamma;
+  EXPECT_NEAR(d0.linear_impulse.z, I, 1e-4 * I);
+  EXPECT_LT(norm(d1.linear_impulse - d0.linear_impulse), 1e-4 * I);
+  // Kinetic energy of the smoothed field, constant for an inviscid steady ring: 1e-4 relative.
+  EXPECT_NEAR(d1.kinetic_energy, d0.kinetic_energy, 1e-4 * std::abs(d0.kinetic_energy));
+  ParticleArrays out;
+  e->download(out);
+  double z = 0.0;
+  for (float v : out.z) z += v;
+  z /= double(out.size());
+  EXPECT_NEAR(z, U * steps * dt, 2e-3 * U * steps * dt);
+}
+
+// Total vorticity of a random cloud (non-zero sum, strong mutual stretching): transposed keeps it
+// to FP32 rounding (1e-5 of sum|alpha| over 20 steps), classical does not; this shows the test can
+// tell the schemes apart. The exact pairwise cancellation needs equal cores (f depends on the
+// source's sigma), hence one sigma for the whole cloud.
+TEST_P(VortexRings, TransposedSchemeConservesTotalVorticity) {
+  std::mt19937 rng(21);
+  ParticleArrays a = random_cloud(rng, 400, 0.2, 0.2);
+  for (std::size_t i = 0; i < a.size(); ++i) a.alpha_z[i] += 0.01f;  // net vorticity along z
+  double abs_sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) abs_sum += norm(a.alpha(i));
+  double change[2];
+  for (int scheme = 0; scheme < 2; ++scheme) {
+    ParticleOptions o;
+    o.stretching = scheme == 0 ? Stretching::transposed : Stretching::classical;
+    auto e = make(o);
+    e->append(a.view());
+    const Vec3 w0 = e->diagnostics().total_vorticity;
+    ParticleDiagnostics d;
+    for (int s = 0; s < 20; ++s) d = e->step(0.5, 0.5 * s, {});
+    change[scheme] = norm(d.total_vorticity - w0) / abs_sum;
+  }
+  EXPECT_LT(change[0], 1e-5);
+  EXPECT_GT(change[1], 1e-4);
+}
+
+// Two coaxial rings of equal circulation, 1 m apart: the rear ring contracts, speeds up and
+// passes through the front one, which widens; then the roles swap (Helmholtz's leapfrogging).
+// Checked: the rear ring's mean z overtakes the front ring's while its radius is the smaller (near
+// t = 3.5 s), the front ring overtakes back later (near t = 11 s); the sum of R^2 (linear impulse
+// / (pi Gamma), an invariant of the inviscid motion) holds to 1e-3 throughout (it drifts ~5e-5 by
+// t = 12 s with dt = 0.02 s; the bound leaves room for FP32 and the integrator).
+TEST_P(VortexRings, CoaxialRingsLeapfrog) {
+  const double R = 1.0, gamma = 1.0, sigma = 0.1;
+  auto e = make();
+  ParticleArrays a;
+  const std::size_t n = 160;
+  add_ring(a, R, gamma, sigma, n, 0.0, 0);  // rear
+  add_ring(a, R, gamma, sigma, n, 1.0, 1);  // front
+  e->append(a.view());
+  const double I0 = e->diagnostics().linear_impulse.z;
+  int passes = 0;
+  int leader = 1;  // tag of the ring ahead
+  double max_impulse_error = 0.0;
+  const double dt = 0.02;
+  ParticleArrays out;
+  for (int s = 0; s < 600; ++s) {
+    const ParticleDiagnostics d = e->step(dt, s * dt, {});
+    max_impulse_error = std::max(max_impulse_error, std::abs(d.linear_impulse.z - I0) / I0);
+    if (s % 10 != 9) continue;
+    e->download(out);
+    double z[2] = {0, 0}, r[2] = {0, 0};
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const int t = out.tag[i];
+      z[t] += out.z[i] / double(n);
+      r[t] += std::hypot(out.x[i], out.y[i]) / double(n);
+    }
+    const int behind = 1 - leader;
+    if (z[behind] > z[leader]) {
+      ++passes;
+      EXPECT_LT(r[behind], r[leader]) << "the overtaking ring must be the narrower one, t = "
+                                      << (s + 1) * dt;
+      leader = behind;
+    }
+  }
+  EXPECT_EQ(passes, 2) << "expected two passages in 12 s";
+  EXPECT_LT(max_impulse_error, 1e-3);
+}
+
+RW_INSTANTIATE_FOR_BACKENDS(VortexRings);
+
+}  // namespace
+}  // namespace rw::particles::test
