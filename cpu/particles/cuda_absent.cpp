@@ -9,3 +9,11 @@ std::unique_ptr<ParticleEngine> make_cuda_particle_engine(const ParticleOptions&
       "was configured); use the cpu backend");
 }
 }  // namespace rw::particles
+
+#include "common/particle_fields.hpp"
+
+namespace rw::particles {
+std::unique_ptr<ExternalField> make_cuda_linear_field(const LinearFlow&) {
+  throw Error("linear external field: this build has no CUDA backend; use the cpu backend");
+}
+}  // namespace rw::particles

@@ -1,1 +1,1 @@
-rw_add_test(particle_tests SOURCES test_kernels.cpp test_engine_parity.cpp test_vortex_rings.cpp LIBS rw_particles rw_particles_reference)
+rw_add_test(particle_tests SOURCES test_kernels.cpp test_engine_parity.cpp test_vortex_rings.cpp test_time_integration.cpp LIBS rw_particles rw_particles_reference)

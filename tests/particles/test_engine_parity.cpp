@@ -51,8 +51,8 @@ TEST_P(EngineParity, RightHandSideMatchesFp64Reference) {
         got_da[i] = Vec3(da[i]);
       }
       EXPECT_LT(rel_l2(got_u, ref_u), 1e-5) << "seed " << seed_value << " kernel " << int(k);
-      EXPECT_LT(rel_l2(got_da, ref_da), 1e-5) << "seed " << seed_value << " kernel " << int(k)
-                                              << " stretching " << int(s);
+      EXPECT_LT(rel_l2(got_da, ref_da), 1e-5)
+          << "seed " << seed_value << " kernel " << int(k) << " stretching " << int(s);
     }
   }
 }
@@ -181,7 +181,7 @@ TEST_P(EngineParity, PruneByBoxAgeAndStrength) {
   PruneCriteria c;
   c.use_box = true;
   c.keep_box = {{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}};
-  c.max_age_s = 0.8;      // at time 1.5 s: born before 0.7 s goes
+  c.max_age_s = 0.8;  // at time 1.5 s: born before 0.7 s goes
   c.min_alpha_m3_s = 1e-6;
   const std::size_t removed = engine->prune(c, 1.5);
   ParticleArrays out;

@@ -23,7 +23,8 @@ constexpr double kPi = std::numbers::pi;
 // adds int 3/2 rho^2 / (rho^2+1)^(5/2) = 1/2 to the speed, so
 //   C_WL = 1/2  (the hollow-core value, with a = sigma).
 // The Gaussian's C follows from the same integral, evaluated here by quadrature (no engine code):
-//   C_G = 1/2 + int_0^inf (q_WL - q_G) / rho drho,  q_G = erf(rho/sqrt2) - sqrt(2/pi) rho e^(-rho^2/2).
+//   C_G = 1/2 + int_0^inf (q_WL - q_G) / rho drho,  q_G = erf(rho/sqrt2) - sqrt(2/pi) rho
+//   e^(-rho^2/2).
 // (The energy-based constants of Saffman's formula for the cores these kernels smear, 5/12 for
 // W&L and 0.558 with a = sqrt2 sigma for the Gaussian, describe a ring whose core can deform; a
 // single row of particles cannot, and moves at its centreline speed.)
@@ -95,12 +96,13 @@ TEST_P(VortexRings, ThinRingSpeedConvergesToFormula) {
 
 // The ring travels two radii (R = 1 m, Gamma = 1 m^2/s, sigma = 0.1 m, 252 particles, Heun,
 // dt = 0.01 s: the in-core rotation rate ~ Gamma / (pi sigma^2) = 32 1/s makes dt = 0.05 s
-// unstable for the stretching term, which the growth guard reports). Transposed stretching conserves sum(alpha) exactly in exact arithmetic; in FP32
-// each step adds rounding ~1e-7 of the largest |alpha| per particle sum, so |sum alpha| must stay
-// below 1e-5 of sum|alpha| (it starts at ~1e-8: the ring is closed). Linear impulse
-// I = pi R^2 Gamma e_z holds to 1e-4 relative: the ring is a relative equilibrium, its radius only
-// drifts by the integrator's O(dt^2) error and FP32 rounding. The distance travelled matches
-// U_formula * t to 2e-3 (the formula's O((sigma/R)^2) error at sigma/R = 0.1, see above).
+// unstable for the stretching term, which the growth guard reports). Transposed stretching
+// conserves sum(alpha) exactly in exact arithmetic; in FP32 each step adds rounding ~1e-7 of the
+// largest |alpha| per particle sum, so |sum alpha| must stay below 1e-5 of sum|alpha| (it starts at
+// ~1e-8: the ring is closed). Linear impulse I = pi R^2 Gamma e_z holds to 1e-4 relative: the ring
+// is a relative equilibrium, its radius only drifts by the integrator's O(dt^2) error and FP32
+// rounding. The distance travelled matches U_formula * t to 2e-3 (the formula's O((sigma/R)^2)
+// error at sigma/R = 0.1, see above).
 TEST_P(VortexRings, RingTravellingTwoRadiiConservesInvariants) {
   const double R = 1.0, gamma = 1.0, sigma = 0.1;
   auto e = make();
@@ -189,8 +191,8 @@ TEST_P(VortexRings, CoaxialRingsLeapfrog) {
     const int behind = 1 - leader;
     if (z[behind] > z[leader]) {
       ++passes;
-      EXPECT_LT(r[behind], r[leader]) << "the overtaking ring must be the narrower one, t = "
-                                      << (s + 1) * dt;
+      EXPECT_LT(r[behind], r[leader])
+          << "the overtaking ring must be the narrower one, t = " << (s + 1) * dt;
       leader = behind;
     }
   }

@@ -1,0 +1,120 @@
+// Integrators, the external-field hook and core spreading against closed-form solutions.
+#include <cmath>
+
+#include "common/particle_fields.hpp"
+#include "tests/particles/engine_fixture.hpp"
+
+namespace rw::particles::test {
+namespace {
+
+class TimeIntegration : public EngineTest {};
+
+// Solid-body rotation about z at Omega = 1 rad/s, given by the external field: particles of
+// negligible strength (1e-9 m^3/s, 1 m apart: mutual velocities ~1e-10 m/s) move on circles, and
+// with classical stretching their strength turns with the flow (d alpha/dt = Omega x alpha), with
+// transposed stretching against it (d alpha/dt = (grad u)^T alpha = -Omega x alpha).
+struct RotationRun {
+  double position_error, alpha_error;
+};
+RotationRun rotate(ParticleEngine& e, ExternalField& field, double dt, double T) {
+  e.clear();
+  ParticleArrays a;
+  a.push_back({1.0, 0.0, 0.3}, {1e-9, 0.0, 0.0}, 0.1);
+  a.push_back({0.0, -2.0, -0.5}, {0.0, 1e-9, 0.0}, 0.1);
+  e.append(a.view());
+  e.set_external_field(&field);
+  const int steps = int(std::lround(T / dt));
+  for (int s = 0; s < steps; ++s) e.step(dt, s * dt, {});
+  ParticleArrays out;
+  e.download(out);
+  const double sign = e.options().stretching == Stretching::classical ? 1.0 : -1.0;
+  RotationRun r{0.0, 0.0};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec3 x0 = a.position(i), a0 = a.alpha(i);
+    const double c = std::cos(T), s = std::sin(T), sa = std::sin(sign * T), ca = std::cos(T);
+    const Vec3 x{c * x0.x - s * x0.y, s * x0.x + c * x0.y, x0.z};
+    const Vec3 al{ca * a0.x - sa * a0.y, sa * a0.x + ca * a0.y, a0.z};
+    r.position_error = std::max(r.position_error, norm(out.position(i) - x) / norm(x0));
+    r.alpha_error = std::max(r.alpha_error, norm(out.alpha(i) - al) / norm(a0));
+  }
+  return r;
+}
+
+// Observed order from the errors at dt, dt/2, dt/4 against the exact rotation after 2 rad:
+// must lie within 0.25 of the scheme's order (errors 1e-1 ... 1e-5, far above FP32 rounding of
+// ~1e-6 accumulated over <= 80 steps).
+TEST_P(TimeIntegration, ObservedOrderOfEachIntegrator) {
+  LinearFlow flow;
+  flow.gradient_1_s = {{{0.0, -1.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}};
+  auto field = make_linear_field(GetParam(), flow);
+  const struct {
+    Integrator integrator;
+    double order, dt;
+  } cases[] = {{Integrator::euler, 1.0, 0.05},
+               {Integrator::rk2_midpoint, 2.0, 0.1},
+               {Integrator::heun, 2.0, 0.1},
+               {Integrator::rk3_williamson, 3.0, 0.4}};
+  for (Stretching st : {Stretching::classical, Stretching::transposed}) {
+    for (const auto& c : cases) {
+      ParticleOptions o;
+      o.integrator = c.integrator;
+      o.stretching = st;
+      auto e = make(o);
+      RotationRun r[3];
+      for (int l = 0; l < 3; ++l) r[l] = rotate(*e, *field, c.dt / double(1 << l), 2.0);
+      for (int l = 0; l < 2; ++l) {
+        const double p = std::log2(r[l].position_error / r[l + 1].position_error);
+        const double q = std::log2(r[l].alpha_error / r[l + 1].alpha_error);
+        EXPECT_NEAR(p, c.order, 0.25)
+            << "integrator " << int(c.integrator) << " level " << l << " errors "
+            << r[l].position_error << " " << r[l + 1].position_error;
+        EXPECT_NEAR(q, c.order, 0.25)
+            << "integrator " << int(c.integrator) << " stretching " << int(st) << " level " << l;
+      }
+    }
+  }
+}
+
+// Core spreading: d(sigma^2)/dt = 2 nu has the solution sigma^2 = sigma0^2 + 2 nu t; RK3 with
+// 20 steps integrates dsigma/dt = nu/sigma to ~1e-7 relative, so 1e-5 relative in sigma^2.
+TEST_P(TimeIntegration, CoreSpreadingFollowsHeatEquation) {
+  ParticleOptions o;
+  o.diffusion = Diffusion::core_spreading;
+  o.kinematic_viscosity_m2_s = 1e-3;
+  o.integrator = Integrator::rk3_williamson;
+  auto e = make(o);
+  ParticleArrays a;
+  a.push_back({0, 0, 0}, {0, 0, 1e-3}, 0.05);
+  a.push_back({1, 0, 0}, {0, 1e-3, 0}, 0.2);
+  e->append(a.view());
+  const double T = 2.0;
+  for (int s = 0; s < 20; ++s) e->step(T / 20, s * T / 20, {});
+  ParticleArrays out;
+  e->download(out);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double expected = a.sigma[i] * a.sigma[i] + 2.0 * 1e-3 * T;
+    EXPECT_NEAR(out.sigma[i] * out.sigma[i], expected, 1e-5 * expected);
+  }
+}
+
+// The free stream and a uniform external field add up: a lone particle moves with their sum.
+TEST_P(TimeIntegration, ExternalFieldAddsToFreeStream) {
+  LinearFlow flow;
+  flow.u0_m_s = {0.0, 1.0, 0.0};
+  auto field = make_linear_field(GetParam(), flow);
+  auto e = make();
+  ParticleArrays a;
+  a.push_back({0, 0, 0}, {0, 0, 1e-3}, 0.05);
+  e->append(a.view());
+  e->set_external_field(field.get());
+  for (int s = 0; s < 8; ++s) e->step(0.25, 0.25 * s, {1.0, 0.0, 0.0});
+  ParticleArrays out;
+  e->download(out);
+  EXPECT_FLOAT_EQ(out.x[0], 2.0f);
+  EXPECT_FLOAT_EQ(out.y[0], 2.0f);
+}
+
+RW_INSTANTIATE_FOR_BACKENDS(TimeIntegration);
+
+}  // namespace
+}  // namespace rw::particles::test
