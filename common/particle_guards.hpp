@@ -3,6 +3,7 @@
 // Inf, a strength above the absolute bound, strength growth beyond the per-step factor, or a
 // particle beyond the distance bound stops the run with a DivergenceError that says which and
 // where.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -39,6 +40,24 @@ inline void check_guards(const ParticleDiagnostics& d, const ParticleOptions& o,
     std::snprintf(buf, sizeof buf, ": a particle is %.3g m from the origin (bound %.3g m)",
                   d.max_distance, o.max_distance_m);
     throw DivergenceError(w + buf);
+  }
+}
+
+// A batch handed to append(): InputError for non-finite values or a core size <= 0, naming the
+// entry. Tag and birth time may be absent (null): they default to 0.
+inline void check_batch(const ParticleArraysView& b) {
+  for (std::size_t i = 0; i < b.count; ++i) {
+    const float v[8] = {
+        b.x[i],       b.y[i],       b.z[i],     b.alpha_x[i],
+        b.alpha_y[i], b.alpha_z[i], b.sigma[i], b.birth_time ? b.birth_time[i] : 0.0f};
+    for (float f : v) {
+      if (!std::isfinite(f))
+        throw InputError("particle batch, entry " + std::to_string(i) +
+                         ": position, strength, core size and birth time must be finite");
+    }
+    if (!(b.sigma[i] > 0.0f))
+      throw InputError("particle batch, entry " + std::to_string(i) +
+                       ": sigma = " + std::to_string(b.sigma[i]) + " m: expected a core size > 0");
   }
 }
 

@@ -59,8 +59,8 @@ inline Bound in_open_range(double lo, double hi) { return {lo, hi, true, true}; 
 struct ResolvedNode {
   struct Entry {
     std::string key;
-    std::string scalar;  // formatted value when this is a leaf
-    std::string comment;  // unit or note
+    std::string scalar;                                // formatted value when this is a leaf
+    std::string comment;                               // unit or note
     std::shared_ptr<ResolvedNode> map;                 // child map
     std::vector<std::shared_ptr<ResolvedNode>> items;  // sequence of maps
     bool is_sequence = false;
@@ -71,8 +71,8 @@ struct ResolvedNode {
 
 // Shared by all readers of one document.
 struct Document {
-  std::string file;                                  // shown in messages
-  std::map<std::string, std::string> overrides;      // key path -> "--set ..." text
+  std::string file;                              // shown in messages
+  std::map<std::string, std::string> overrides;  // key path -> "--set ..." text
   std::shared_ptr<ResolvedNode> resolved = std::make_shared<ResolvedNode>();
 };
 

@@ -32,22 +32,6 @@ cpu::PairMode mode_for(Stretching s) {
   return cpu::PairMode::velocity;
 }
 
-void check_batch(const ParticleArraysView& b) {
-  for (std::size_t i = 0; i < b.count; ++i) {
-    const float v[8] = {
-        b.x[i],       b.y[i],       b.z[i],     b.alpha_x[i],
-        b.alpha_y[i], b.alpha_z[i], b.sigma[i], b.birth_time ? b.birth_time[i] : 0.0f};
-    for (float f : v) {
-      if (!std::isfinite(f))
-        throw InputError("particle batch, entry " + std::to_string(i) +
-                         ": position, strength, core size and birth time must be finite");
-    }
-    if (!(b.sigma[i] > 0.0f))
-      throw InputError("particle batch, entry " + std::to_string(i) +
-                       ": sigma = " + std::to_string(b.sigma[i]) + " m: expected a core size > 0");
-  }
-}
-
 class CpuParticleEngine final : public ParticleEngine {
  public:
   explicit CpuParticleEngine(const ParticleOptions& o) : m_options(o) { validate(o); }

@@ -1,0 +1,175 @@
+// Tiled all-pairs kernels (cuda-samples n-body, GPU Gems 3 ch. 31): each block stages a tile of
+// blockDim.x sources in shared memory (two float4 per source: x, y, z, sigma^2 or sigma; alpha),
+// every thread reads the whole tile as broadcasts and accumulates for TPT targets held in
+// registers (register blocking: one shared-memory load serves TPT pairs). Per-pair math is
+// common/vortex_kernels.hpp; flops per pair are declared there.
+#include "common/vortex_kernels.hpp"
+#include "gpu/cuda_check.cuh"
+#include "gpu/particles/pair_kernels.cuh"
+
+namespace rw::particles::gpu {
+namespace {
+
+template <Kernel K, PairMode M, int TPT>
+__global__ void pair_kernel(SourcePointers s, TargetPointers t, OutputPointers o) {
+  extern __shared__ float4 smem[];
+  float4* sh_pos = smem;
+  float4* sh_alpha = smem + blockDim.x;
+  const int B = blockDim.x;
+  const std::size_t first = std::size_t(blockIdx.x) * B * TPT + threadIdx.x;
+
+  Vec3f xt[TPT], at[TPT];
+  PairSums<float> acc[TPT];
+  float Mg[M == PairMode::gradient ? 9 : 1] = {};
+#pragma unroll
+  for (int q = 0; q < TPT; ++q) {
+    const std::size_t i = first + std::size_t(q) * B;
+    const bool in = i < t.count;
+    xt[q] = in ? Vec3f{t.x[i], t.y[i], t.z[i]} : Vec3f{};
+    if constexpr (M == PairMode::transposed || M == PairMode::classical)
+      at[q] = in ? Vec3f{t.alpha_x[i], t.alpha_y[i], t.alpha_z[i]} : Vec3f{};
+    acc[q] = {};
+  }
+
+  for (std::size_t tile = 0; tile < s.count; tile += B) {
+    const std::size_t j = tile + threadIdx.x;
+    if (j < s.count) {
+      const float sg = s.sigma[j];
+      sh_pos[threadIdx.x] =
+          make_float4(s.x[j], s.y[j], s.z[j], K == Kernel::gaussian ? sg : sg * sg);
+      sh_alpha[threadIdx.x] = make_float4(s.alpha_x[j], s.alpha_y[j], s.alpha_z[j], 0.0f);
+    } else {
+      // Padding: zero strength contributes nothing; a unit core keeps the factors finite.
+      sh_pos[threadIdx.x] = make_float4(0.0f, 0.0f, 0.0f, 1.0f);
+      sh_alpha[threadIdx.x] = make_float4(0.0f, 0.0f, 0.0f, 0.0f);
+    }
+    __syncthreads();
+#pragma unroll 8
+    for (int k = 0; k < B; ++k) {
+      const float4 p = sh_pos[k];
+      const float4 a4 = sh_alpha[k];
+      const Vec3f as{a4.x, a4.y, a4.z};
+#pragma unroll
+      for (int q = 0; q < TPT; ++q) {
+        const Vec3f r{xt[q].x - p.x, xt[q].y - p.y, xt[q].z - p.z};
+        const float r2 = dot(r, r);
+        float f, fp;
+        if constexpr (K == Kernel::winckelmans_leonard) {
+          if constexpr (M == PairMode::velocity) {
+            f = wl_f(r2, p.w);
+            fp = 0.0f;
+          } else {
+            wl_factors(r2, p.w, f, fp);
+          }
+        } else {
+          gaussian_factors(r2, p.w, f, fp);
+        }
+        if constexpr (M == PairMode::velocity) {
+          add_velocity(r, as, f, acc[q].U);
+        } else if constexpr (M == PairMode::transposed) {
+          add_transposed(r, as, at[q], f, fp, acc[q]);
+        } else if constexpr (M == PairMode::classical) {
+          add_classical(r, as, at[q], f, fp, acc[q]);
+        } else {
+          add_gradient(r, as, f, fp, acc[q].U, acc[q].A, Mg);
+        }
+      }
+    }
+    __syncthreads();
+  }
+
+#pragma unroll
+  for (int q = 0; q < TPT; ++q) {
+    const std::size_t i = first + std::size_t(q) * B;
+    if (i >= t.count) continue;
+    const Vec3f u = finish_velocity(acc[q].U);
+    o.u[i] += u.x;
+    o.v[i] += u.y;
+    o.w[i] += u.z;
+    if constexpr (M == PairMode::transposed || M == PairMode::classical) {
+      const Vec3f da = M == PairMode::transposed ? finish_transposed(acc[q], at[q])
+                                                 : finish_classical(acc[q], at[q]);
+      o.dalpha_x[i] += da.x;
+      o.dalpha_y[i] += da.y;
+      o.dalpha_z[i] += da.z;
+    } else if constexpr (M == PairMode::gradient) {
+      float g[9];
+      finish_gradient(Mg, acc[q].A, g);
+#pragma unroll
+      for (int c = 0; c < 9; ++c) o.grad[c][i] += g[c];
+    }
+  }
+}
+
+template <Kernel K, PairMode M, int TPT>
+void launch(const SourcePointers& s, const TargetPointers& t, const OutputPointers& o, int block,
+            cudaStream_t stream) {
+  const std::size_t per_block = std::size_t(block) * TPT;
+  const unsigned grid = unsigned((t.count + per_block - 1) / per_block);
+  const std::size_t shared = 2 * sizeof(float4) * std::size_t(block);
+  pair_kernel<K, M, TPT><<<grid, block, shared, stream>>>(s, t, o);
+  RW_CUDA_CHECK_LAUNCH();
+}
+
+template <Kernel K, PairMode M>
+void launch_tpt(int tpt, const SourcePointers& s, const TargetPointers& t, const OutputPointers& o,
+                int block, cudaStream_t stream) {
+  if constexpr (M == PairMode::gradient) {
+    launch<K, M, 1>(s, t, o, block, stream);
+  } else {
+    switch (tpt) {
+      case 1:
+        launch<K, M, 1>(s, t, o, block, stream);
+        break;
+      case 2:
+        launch<K, M, 2>(s, t, o, block, stream);
+        break;
+      case 4:
+        launch<K, M, 4>(s, t, o, block, stream);
+        break;
+      default:
+        throw rw::Error("pair_interactions: targets_per_thread must be 1, 2 or 4, got " +
+                        std::to_string(tpt));
+    }
+  }
+}
+
+template <Kernel K>
+void launch_mode(PairMode m, int tpt, const SourcePointers& s, const TargetPointers& t,
+                 const OutputPointers& o, int block, cudaStream_t stream) {
+  switch (m) {
+    case PairMode::velocity:
+      launch_tpt<K, PairMode::velocity>(tpt, s, t, o, block, stream);
+      break;
+    case PairMode::transposed:
+      launch_tpt<K, PairMode::transposed>(tpt, s, t, o, block, stream);
+      break;
+    case PairMode::classical:
+      launch_tpt<K, PairMode::classical>(tpt, s, t, o, block, stream);
+      break;
+    case PairMode::gradient:
+      launch_tpt<K, PairMode::gradient>(tpt, s, t, o, block, stream);
+      break;
+  }
+}
+
+}  // namespace
+
+int default_targets_per_thread(PairMode mode) { return mode == PairMode::gradient ? 1 : 2; }
+
+void pair_interactions(Kernel kernel, PairMode mode, const SourcePointers& sources,
+                       const TargetPointers& targets, const OutputPointers& out, int block_size,
+                       int targets_per_thread, cudaStream_t stream) {
+  if (targets.count == 0 || sources.count == 0) return;
+  if (block_size < 32 || block_size > 1024 || block_size % 32 != 0)
+    throw rw::Error("pair_interactions: block size " + std::to_string(block_size) +
+                    " is not a multiple of 32 in [32, 1024]");
+  if (kernel == Kernel::winckelmans_leonard)
+    launch_mode<Kernel::winckelmans_leonard>(mode, targets_per_thread, sources, targets, out,
+                                             block_size, stream);
+  else
+    launch_mode<Kernel::gaussian>(mode, targets_per_thread, sources, targets, out, block_size,
+                                  stream);
+}
+
+}  // namespace rw::particles::gpu

@@ -1,0 +1,58 @@
+#pragma once
+// Drivers of the small per-particle kernels of the CUDA engine (raw device pointers + stream):
+// fills, the 2N-storage Runge-Kutta update, core spreading, the external field's stretching,
+// stream compaction for pruning, and the diagnostic reductions.
+#include <cuda_runtime.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include "common/particle_types.hpp"
+#include "gpu/particles/device_buffer.cuh"
+
+namespace rw::particles::gpu {
+
+// The seven integrated fields: x, y, z, alpha_x, alpha_y, alpha_z, sigma.
+struct Fields7 {
+  float* f[7];
+};
+
+void fill(float* p, float value, std::size_t n, cudaStream_t stream);
+
+// dq <- A dq + dt k;  y <- y + B dq   (Williamson 1980), for all seven fields.
+void low_storage_update(const Fields7& y, const Fields7& dq, const Fields7& k, float A, float B,
+                        float dt, std::size_t n, cudaStream_t stream);
+
+// dsigma/dt = nu / sigma (core spreading) or 0.
+void core_rhs(const float* sigma, float* dsigma, float nu, std::size_t n, cudaStream_t stream);
+
+// dalpha_i += alpha_j G_ji (transposed) or alpha_j G_ij (classical), G = external gradient.
+void add_external_stretching(const float* const alpha[3], float* const grad[9],
+                             float* const dalpha[3], bool transposed, std::size_t n,
+                             cudaStream_t stream);
+
+// Removes particles meeting the criteria from the nine arrays (7 float fields, tag, birth time)
+// by stream compaction (cub::DeviceSelect::Flagged) into the scratch arrays, which the caller then
+// swaps with the state. Returns the number kept (synchronises the stream).
+struct PruneArrays {
+  float* f[7];
+  std::int32_t* tag;
+  float* birth;
+};
+std::size_t prune_compact(const PruneArrays& in, const PruneArrays& out, std::size_t n,
+                          const PruneCriteria& c, double time_s, DeviceArray<std::uint8_t>& flags,
+                          DeviceArray<unsigned char>& temp, DeviceArray<std::size_t>& d_kept,
+                          cudaStream_t stream);
+
+// Diagnostics (sums in double on the device; synchronises the stream).
+ParticleDiagnostics reduce_diagnostics(const float* const f[7], std::size_t n, cudaStream_t stream);
+// E/rho = sum u . (x x alpha).
+double reduce_energy(const float* const f[7], const float* u, const float* v, const float* w,
+                     std::size_t n, cudaStream_t stream);
+
+// Linear background flow u = u0 + L x added at the points; gradient L added when grad[0].
+void add_linear_flow(const float* x, const float* y, const float* z, std::size_t n,
+                     const float u0[3], const float L[9], float* u, float* v, float* w,
+                     float* const grad[9], cudaStream_t stream);
+
+}  // namespace rw::particles::gpu
