@@ -4,9 +4,9 @@ add_library(rw_particles STATIC particle_types.cpp cpu_particle_engine.cpp pair_
                                 cpu_particle_diagnostics.cpp linear_field.cpp)
 target_link_libraries(rw_particles PUBLIC rw_common rw_backend OpenMP::OpenMP_CXX
                       PRIVATE rw_warnings)
-# a*b+c fused into FMA in the pair loops (ISO C++ mode would otherwise forbid contraction); no
-# reassociation, no -ffast-math.
-set_source_files_properties(pair_interactions.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
+# a*b+c fused into FMA in the pair loops (ISO C++ mode would otherwise forbid contraction) and sqrt
+# without errno, so the loops vectorise; no reassociation, no -ffast-math.
+set_source_files_properties(pair_interactions.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-fno-math-errno")
 if(RW_HAVE_CUDA)
   target_link_libraries(rw_particles PUBLIC rw_particles_cuda)
 else()

@@ -2,7 +2,8 @@
 // all sources is an `omp simd` reduction over FP32 SoA arrays, compiled three times
 // (target_clones: AVX-512, AVX2+FMA, baseline SSE2) and picked at load time for the CPU at hand,
 // so the build needs no -march flag. The file is built with -ffp-contract=fast (a*b+c fused, no
-// reassociation beyond the simd reduction the pragma allows; not -ffast-math).
+// reassociation beyond the simd reduction the pragma allows; not -ffast-math) and -fno-math-errno
+// (sqrt need not set errno, which would keep it scalar; the results are the same).
 //
 // Why FP32 is enough: particle strengths and positions carry ~1e-3 discretisation error already;
 // a sum of N terms in FP32 has a relative rounding error ~ sqrt(N) * 6e-8 (about 6e-5 at N = 1e6,
@@ -18,9 +19,15 @@ namespace {
 
 // Sums over all sources for one target (alpha_t unused in velocity and gradient modes).
 // out: U[3], then A[3] and G[3] (stretching) or A[3] and M[9] (gradient).
+// One clone per instruction set; the loader's resolver picks one (GCC function multiversioning).
+// The attribute sits on the function holding the simd loop itself: a loop inlined into a clone
+// from a function without it is not vectorised for the clone's instruction set.
+#define RW_PARTICLE_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+
 template <Kernel K, PairMode M>
-[[gnu::always_inline]] inline void target_sums(const SourceArrays& s, float tx, float ty, float tz,
-                                               float atx, float aty, float atz, float* out) {
+RW_PARTICLE_CLONES void target_sums(const SourceArrays& s, float tx, float ty, float tz, float atx,
+                                    float aty, float atz, float* out) {
   float Ux = 0, Uy = 0, Uz = 0, Ax = 0, Ay = 0, Az = 0, Gx = 0, Gy = 0, Gz = 0;
   float M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0, M6 = 0, M7 = 0, M8 = 0;
   const float* __restrict sx = s.x;
@@ -99,9 +106,8 @@ template <Kernel K, PairMode M>
 }
 
 template <Kernel K, PairMode M>
-[[gnu::always_inline]] inline void target_range(const SourceArrays& s, const TargetArrays& t,
-                                                const PairOutputs& o, std::size_t begin,
-                                                std::size_t end) {
+void target_range(const SourceArrays& s, const TargetArrays& t, const PairOutputs& o,
+                  std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) {
     const bool has_alpha = t.alpha_x != nullptr;
     const Vec3f at = has_alpha ? Vec3f{t.alpha_x[i], t.alpha_y[i], t.alpha_z[i]} : Vec3f{};
@@ -127,12 +133,8 @@ template <Kernel K, PairMode M>
   }
 }
 
-// One clone per instruction set; the loader's resolver picks one (GCC function multiversioning).
-#define RW_PARTICLE_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-
-RW_PARTICLE_CLONES void wl_range(PairMode m, const SourceArrays& s, const TargetArrays& t,
-                                 const PairOutputs& o, std::size_t b, std::size_t e) {
+void wl_range(PairMode m, const SourceArrays& s, const TargetArrays& t, const PairOutputs& o,
+              std::size_t b, std::size_t e) {
   constexpr Kernel K = Kernel::winckelmans_leonard;
   switch (m) {
     case PairMode::velocity:
@@ -150,8 +152,8 @@ RW_PARTICLE_CLONES void wl_range(PairMode m, const SourceArrays& s, const Target
   }
 }
 
-RW_PARTICLE_CLONES void gaussian_range(PairMode m, const SourceArrays& s, const TargetArrays& t,
-                                       const PairOutputs& o, std::size_t b, std::size_t e) {
+void gaussian_range(PairMode m, const SourceArrays& s, const TargetArrays& t, const PairOutputs& o,
+                    std::size_t b, std::size_t e) {
   constexpr Kernel K = Kernel::gaussian;
   switch (m) {
     case PairMode::velocity:
