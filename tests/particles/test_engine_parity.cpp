@@ -1,5 +1,6 @@
 // Each backend against the serial FP64 reference on fresh random clouds, plus degenerate inputs.
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "common/error.hpp"
@@ -50,6 +51,9 @@ TEST_P(EngineParity, RightHandSideMatchesFp64Reference) {
         got_u[i] = Vec3(u[i]) - free_stream;
         got_da[i] = Vec3(da[i]);
       }
+      std::printf("[measured] %s kernel %d stretching %d: rel L2 velocity %.2e, dalpha/dt %.2e\n",
+                  to_string(GetParam()).c_str(), int(k), int(s), rel_l2(got_u, ref_u),
+                  rel_l2(got_da, ref_da));
       EXPECT_LT(rel_l2(got_u, ref_u), 1e-5) << "seed " << seed_value << " kernel " << int(k);
       EXPECT_LT(rel_l2(got_da, ref_da), 1e-5)
           << "seed " << seed_value << " kernel " << int(k) << " stretching " << int(s);
