@@ -49,6 +49,11 @@ class ParticleEngine {
   // pinned memory and uploaded asynchronously on the CUDA backend: the caller may reuse its arrays
   // as soon as append returns). InputError for non-finite values or sigma <= 0.
   virtual void append(const ParticleArraysView& host_batch) = 0;
+  // Appends a batch already in the engine's memory space (device pointers on the CUDA backend,
+  // e.g. particles made from the near-wake strip on the GPU; the copy is ordered after the work
+  // queued on `stream` and the engine's later work waits for it). Not validated element by
+  // element: the producer keeps it finite; the next step's guards catch NaN all the same.
+  virtual void append_raw(const ParticleArraysView& batch, void* stream) = 0;
   virtual void clear() = 0;
 
   // Non-owning; null removes it. The field must outlive its use by the engine.

@@ -59,6 +59,8 @@ class CpuParticleEngine final : public ParticleEngine {
     }
   }
 
+  void append_raw(const ParticleArraysView& b, void*) override { append(b); }
+
   void clear() override {
     for (auto& v : m_state) v.clear();
     m_tag.clear();

@@ -101,6 +101,28 @@ class CudaParticleEngine final : public ParticleEngine {
     m_n += b.count;
   }
 
+  void append_raw(const ParticleArraysView& b, void* stream) override {
+    if (b.count == 0) return;
+    cudaStream_t s = m_compute.get();
+    if (stream && static_cast<cudaStream_t>(stream) != s) {
+      m_order.record(static_cast<cudaStream_t>(stream));
+      RW_CUDA_CHECK(cudaStreamWaitEvent(s, m_order.get(), 0));
+    }
+    m_state.reserve(m_n + b.count, m_n, s);
+    const float* src[kFields] = {b.x, b.y, b.z, b.alpha_x, b.alpha_y, b.alpha_z, b.sigma};
+    for (int k = 0; k < kFields; ++k) copy_d2d(m_state.f[k].get() + m_n, src[k], b.count, s);
+    if (b.tag)
+      copy_d2d(m_state.tag.get() + m_n, b.tag, b.count, s);
+    else
+      RW_CUDA_CHECK(cudaMemsetAsync(m_state.tag.get() + m_n, 0, b.count * sizeof(std::int32_t), s));
+    if (b.birth_time)
+      copy_d2d(m_state.birth.get() + m_n, b.birth_time, b.count, s);
+    else
+      gpu::fill(m_state.birth.get() + m_n, 0.0f, b.count, s);
+    m_n += b.count;
+    m_max_alpha_stale = true;  // the growth guard's reference is refreshed before the next step
+  }
+
   void clear() override {
     m_compute.synchronize();
     m_n = 0;
@@ -112,6 +134,10 @@ class CudaParticleEngine final : public ParticleEngine {
   ParticleDiagnostics step(double dt, double time, const Vec3& free_stream) override {
     const LowStorageTableau tab = tableau(m_options.integrator);
     cudaStream_t s = m_compute.get();
+    if (m_max_alpha_stale) {
+      m_max_alpha = diagnostics(false).max_alpha;
+      m_max_alpha_stale = false;
+    }
     for (auto& a : m_dq) a.reserve(m_n, 0, s);
     gpu::Fields7 y = fields(m_state), dq, k;
     for (int f = 0; f < kFields; ++f) {
@@ -355,6 +381,7 @@ class CudaParticleEngine final : public ParticleEngine {
   std::size_t m_n = 0;
   ExternalField* m_external = nullptr;
   double m_max_alpha = 0.0;
+  bool m_max_alpha_stale = false;
 };
 
 }  // namespace

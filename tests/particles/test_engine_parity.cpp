@@ -221,6 +221,27 @@ TEST_P(EngineParity, BlowUpIsADivergenceError) {
       DivergenceError);
 }
 
+// Appending from the engine's own memory space (a batch handed out by another engine's
+// particles()) gives the same state as appending from the host.
+TEST_P(EngineParity, AppendRawMatchesHostAppend) {
+  std::mt19937 rng(8);
+  const ParticleArrays a = random_cloud(rng, 100, 0.1, 0.2);
+  auto producer = make();
+  producer->append(a.view());
+  auto e = make();
+  e->append(a.view());
+  e->append_raw(producer->particles(), nullptr);
+  ParticleArrays out;
+  e->download(out);
+  ASSERT_EQ(out.size(), 200u);
+  for (std::size_t i = 0; i < 100; ++i) {
+    EXPECT_EQ(out.x[100 + i], a.x[i]);
+    EXPECT_EQ(out.alpha_y[100 + i], a.alpha_y[i]);
+    EXPECT_EQ(out.tag[100 + i], a.tag[i]);
+  }
+  e->step(0.01, 0.0, {});
+}
+
 // Asynchronous download returns exactly what is in the engine, after the queued work.
 TEST_P(EngineParity, DownloadAfterStepsMatchesState) {
   std::mt19937 rng(5);
