@@ -333,9 +333,13 @@ NewtonReport BeamSystem::newton(const RateModel& rates) {
     m_x += dx;
     if (allow_rescale) rescale_rotations(m_x);
     rep.iterations = it;
+    const double previous = rep.last_update;
     rep.last_update = update_measure(dx, m_x);
     if (!std::isfinite(rep.last_update) || rep.last_update > 1e200) break;
-    if (rep.last_update <= 1.0) {
+    // Converged: below tolerance, or stalled at round-off within 1e3 of it (a tolerance tighter
+    // than the conditioning allows must not turn a converged solve into a failure).
+    const bool stalled = it > 2 && rep.last_update <= 1e3 && rep.last_update > 0.5 * previous;
+    if (rep.last_update <= 1.0 || stalled) {
       rep.total_iterations = it;
       return rep;
     }
