@@ -7,4 +7,4 @@ target_link_libraries(rw_beam PUBLIC rw_common Eigen3::Eigen PRIVATE rw_warnings
 
 # Rotating frequencies and fan plot of a blade (BO105 model rotor by default): CSV for plot_fan.py.
 add_executable(rw_beam_fan fan_plot_main.cpp)
-target_link_libraries(rw_beam_fan PRIVATE rw_beam rw_warnings)
+target_link_libraries(rw_beam_fan PRIVATE rw_beam CLI11::CLI11 rw_warnings)
