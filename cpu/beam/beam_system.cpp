@@ -318,17 +318,28 @@ double BeamSystem::update_measure(const Eigen::VectorXd& dx, const Eigen::Vector
 NewtonReport BeamSystem::newton(const RateModel& rates) {
   NewtonReport rep;
   Eigen::VectorXd r(n_unknowns()), dx;
-  Eigen::SparseMatrix<double> jac;
-  const bool allow_rescale = rates.a0 == 0.0;  // histories are fixed during a time step
+  const bool dynamic = rates.a0 != 0.0;
+  const bool allow_rescale = !dynamic;  // histories are fixed during a time step
+  bool refresh = !(dynamic && m_reuse && m_lu && m_lu_a0 == rates.a0);
+  rep.last_update = 1e300;
   for (int it = 1; it <= m_max_iterations; ++it) {
-    jacobian(m_x, rates, r, jac);
-    if (!m_lu) {
-      m_lu = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>>>();
-      m_lu->analyzePattern(jac);
+    const bool fresh = refresh;
+    if (fresh) {
+      jacobian(m_x, rates, r, m_jac);
+      if (!m_lu) {
+        m_lu = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>>>();
+        m_lu->analyzePattern(m_jac);
+      }
+      m_lu->factorize(m_jac);
+      m_lu_a0 = rates.a0;
+      if (m_lu->info() != Eigen::Success) {
+        m_lu_a0 = -1.0;
+        throw rw::DivergenceError("beam: singular Jacobian (check the boundary conditions)");
+      }
+      ++rep.jacobians;
+    } else {
+      residual(m_x, rates, r);
     }
-    m_lu->factorize(jac);
-    if (m_lu->info() != Eigen::Success)
-      throw rw::DivergenceError("beam: singular Jacobian (check the boundary conditions)");
     dx = m_lu->solve(-r);
     m_x += dx;
     if (allow_rescale) rescale_rotations(m_x);
@@ -336,14 +347,17 @@ NewtonReport BeamSystem::newton(const RateModel& rates) {
     const double previous = rep.last_update;
     rep.last_update = update_measure(dx, m_x);
     if (!std::isfinite(rep.last_update) || rep.last_update > 1e200) break;
-    // Converged: below tolerance, or stalled at round-off within 1e3 of it (a tolerance tighter
-    // than the conditioning allows must not turn a converged solve into a failure).
-    const bool stalled = it > 2 && rep.last_update <= 1e3 && rep.last_update > 0.5 * previous;
+    // Converged: below tolerance, or (full Newton) stalled at round-off within 1e3 of it, so a
+    // tolerance tighter than the conditioning allows does not turn a converged solve into a failure.
+    const bool stalled = fresh && it > 2 && rep.last_update <= 1e3 && rep.last_update > 0.5 * previous;
     if (rep.last_update <= 1.0 || stalled) {
       rep.total_iterations = it;
       return rep;
     }
+    // A reused Jacobian must contract the update at least tenfold per iteration.
+    refresh = fresh || rep.last_update > 0.1 * previous;
   }
+  m_lu_a0 = -1.0;
   std::ostringstream os;
   os << "beam: Newton did not converge in " << m_max_iterations
      << " iterations (scaled update " << rep.last_update << ")";
@@ -356,6 +370,7 @@ NewtonReport BeamSystem::solve_steady(int load_steps) {
     m_load_factor = static_cast<double>(s) / load_steps;
     const NewtonReport rep = newton(steady_rates());
     total.iterations = rep.iterations;
+    total.jacobians += rep.jacobians;
     total.total_iterations += rep.iterations;
     total.last_update = rep.last_update;
   }

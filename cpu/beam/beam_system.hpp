@@ -22,7 +22,8 @@
 namespace rw::beam {
 
 struct NewtonReport {
-  int iterations = 0;       // Newton iterations (Jacobian factorisations) of the last solve
+  int iterations = 0;       // Newton iterations of the last solve
+  int jacobians = 0;        // Jacobian evaluations and factorisations among them
   int total_iterations = 0; // summed over load steps
   double last_update = 0.0; // scaled size of the last update (converged when <= 1)
 };
@@ -98,6 +99,10 @@ class BeamSystem {
   // Newton tolerance on the scaled update (default 1e-10 relative).
   void set_tolerance(double relative) { m_rtol = relative; }
   void set_max_iterations(int n) { m_max_iterations = n; }
+  // Time steps may start from the factorised Jacobian of the previous step (same rate
+  // coefficient) and refresh it as soon as an iteration contracts the update by less than 10x;
+  // steady solves always use a fresh Jacobian per iteration. Default on.
+  void set_jacobian_reuse(bool on) { m_reuse = on; }
 
  private:
   ElementInputs element_inputs(int i, const Eigen::VectorXd& x, const RateModel& rates) const;
@@ -121,6 +126,9 @@ class BeamSystem {
   std::vector<int> m_slot;
   // Factorisation with the ordering analysed once (held by pointer: SparseLU is not movable).
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>>> m_lu;
+  double m_lu_a0 = -1.0;  // rate coefficient of the factorised Jacobian (-1: none)
+  bool m_reuse = true;
+  Eigen::SparseMatrix<double> m_jac;
 
   // Dynamics: nodal values and element momenta at t_n and t_(n-1), last step size.
   std::vector<double> m_q_n, m_q_nm1, m_p_n, m_p_nm1, m_q_rate;

@@ -61,6 +61,8 @@ class BladeStructure {
   // One time step: backward Euler after steady() or construction, BDF2 afterwards.
   NewtonReport advance(double dt);
   double time() const { return m_system.time(); }
+  // See BeamSystem::set_jacobian_reuse (default on).
+  void set_jacobian_reuse(bool on) { m_system.set_jacobian_reuse(on); }
 
   V3<double> deflection(double r) const;
   V3<double> position(double r) const;   // x0(r) + u(r)
