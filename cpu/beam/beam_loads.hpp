@@ -7,19 +7,19 @@
 
 namespace rw::beam {
 
-struct DistributedLoad {            // per unit length, constant over an element
-  V3<double> force_dead{};          // [N/m], components in a
-  V3<double> moment_dead{};         // [N m/m], components in a
-  V3<double> force_follower{};      // [N/m], components in B
-  V3<double> moment_follower{};     // [N m/m], components in B
-  V3<double> offset{};              // point of application of the forces, in B [m]
+struct DistributedLoad {         // per unit length, constant over an element
+  V3<double> force_dead{};       // [N/m], components in a
+  V3<double> moment_dead{};      // [N m/m], components in a
+  V3<double> force_follower{};   // [N/m], components in B
+  V3<double> moment_follower{};  // [N m/m], components in B
+  V3<double> offset{};           // point of application of the forces, in B [m]
 };
 
-struct PointLoad {                  // concentrated, at a node
-  V3<double> force_dead{};          // [N], in a
-  V3<double> moment_dead{};         // [N m], in a
-  V3<double> force_follower{};      // [N], in the node's deformed frame B
-  V3<double> moment_follower{};     // [N m], in B
+struct PointLoad {               // concentrated, at a node
+  V3<double> force_dead{};       // [N], in a
+  V3<double> moment_dead{};      // [N m], in a
+  V3<double> force_follower{};   // [N], in the node's deformed frame B
+  V3<double> moment_follower{};  // [N m], in B
 };
 
 }  // namespace rw::beam

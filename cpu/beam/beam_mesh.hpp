@@ -18,10 +18,10 @@
 namespace rw::beam {
 
 struct BeamElement {
-  double length = 0.0;         // arc length of the undeformed element [m]
-  M3<double> frame{};          // C_ab at the element midpoint
-  V3<double> midpoint{};       // undeformed midpoint position in a [m]
-  SectionProperties section;   // properties at the midpoint
+  double length = 0.0;        // arc length of the undeformed element [m]
+  M3<double> frame{};         // C_ab at the element midpoint
+  V3<double> midpoint{};      // undeformed midpoint position in a [m]
+  SectionProperties section;  // properties at the midpoint
   Mat6 compliance = Mat6::Zero();
   Mat6 mass = Mat6::Zero();
 };
@@ -37,7 +37,8 @@ struct BeamMesh {
 
 // A reference line given by its arc-length parametrisation s in [0, length]: position(s) in a,
 // frame(s) = C_ab(s) and the section at s. Nodes at s_j from `node_arc` (increasing, first 0,
-// last `length`); element data at the midpoints (second-order accurate, like the rest of the scheme).
+// last `length`); element data at the midpoints (second-order accurate, like the rest of the
+// scheme).
 struct CurveDescription {
   std::function<V3<double>(double)> position;
   std::function<M3<double>(double)> frame;

@@ -11,7 +11,8 @@ namespace rw::beam {
 
 BeamSystem::BeamSystem(BeamMesh mesh) : m_mesh(std::move(mesh)) {
   const int ne = m_mesh.n_elements(), nn = m_mesh.n_nodes();
-  if (ne < 1 || nn != ne + 1) throw rw::InputError("beam: the mesh needs N >= 1 elements, N+1 nodes");
+  if (ne < 1 || nn != ne + 1)
+    throw rw::InputError("beam: the mesh needs N >= 1 elements, N+1 nodes");
   m_fixed.assign(6 * nn, 0);
   m_prescribed.assign(6 * nn, 0.0);
   m_element_loads.assign(ne, {});
@@ -301,8 +302,8 @@ double BeamSystem::update_measure(const Eigen::VectorXd& dx, const Eigen::Vector
     }
     return 4 + (k - 6) / 3;
   };
-  const double floor_[8] = {m_scale_u, 1.0, m_scale_f, m_scale_m, m_scale_f, m_scale_m,
-                            m_scale_v, m_scale_w};
+  const double floor_[8] = {m_scale_u, 1.0,       m_scale_f, m_scale_m,
+                            m_scale_f, m_scale_m, m_scale_v, m_scale_w};
   double mag[8];
   std::copy(floor_, floor_ + 8, mag);
   const int n = 18 * ne + 6;
@@ -348,8 +349,10 @@ NewtonReport BeamSystem::newton(const RateModel& rates) {
     rep.last_update = update_measure(dx, m_x);
     if (!std::isfinite(rep.last_update) || rep.last_update > 1e200) break;
     // Converged: below tolerance, or (full Newton) stalled at round-off within 1e3 of it, so a
-    // tolerance tighter than the conditioning allows does not turn a converged solve into a failure.
-    const bool stalled = fresh && it > 2 && rep.last_update <= 1e3 && rep.last_update > 0.5 * previous;
+    // tolerance tighter than the conditioning allows does not turn a converged solve into a
+    // failure.
+    const bool stalled =
+        fresh && it > 2 && rep.last_update <= 1e3 && rep.last_update > 0.5 * previous;
     if (rep.last_update <= 1.0 || stalled) {
       rep.total_iterations = it;
       return rep;
@@ -359,8 +362,8 @@ NewtonReport BeamSystem::newton(const RateModel& rates) {
   }
   m_lu_a0 = -1.0;
   std::ostringstream os;
-  os << "beam: Newton did not converge in " << m_max_iterations
-     << " iterations (scaled update " << rep.last_update << ")";
+  os << "beam: Newton did not converge in " << m_max_iterations << " iterations (scaled update "
+     << rep.last_update << ")";
   throw rw::DivergenceError(os.str());
 }
 

@@ -22,10 +22,10 @@
 namespace rw::beam {
 
 struct NewtonReport {
-  int iterations = 0;       // Newton iterations of the last solve
-  int jacobians = 0;        // Jacobian evaluations and factorisations among them
-  int total_iterations = 0; // summed over load steps
-  double last_update = 0.0; // scaled size of the last update (converged when <= 1)
+  int iterations = 0;        // Newton iterations of the last solve
+  int jacobians = 0;         // Jacobian evaluations and factorisations among them
+  int total_iterations = 0;  // summed over load steps
+  double last_update = 0.0;  // scaled size of the last update (converged when <= 1)
 };
 
 // Time-derivative model for one evaluation: rate(q) = a0 q + history_q for nodal (u, theta) and
@@ -113,8 +113,8 @@ class BeamSystem {
   void momenta(const Eigen::VectorXd& x, std::vector<double>& out) const;
 
   BeamMesh m_mesh;
-  std::vector<char> m_fixed;          // 6 per node
-  std::vector<double> m_prescribed;   // 6 per node
+  std::vector<char> m_fixed;         // 6 per node
+  std::vector<double> m_prescribed;  // 6 per node
   std::vector<DistributedLoad> m_element_loads;
   std::vector<PointLoad> m_point_loads;
   V3<double> m_omega{}, m_gravity{};

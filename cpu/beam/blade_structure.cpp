@@ -86,8 +86,9 @@ void validate(const BeamModel& m) {
     }
   }
   if (m.sections.size() != m.r.size())
-    bad(w, "sections", "expected one section per station (" + std::to_string(m.r.size()) +
-                           "), got " + std::to_string(m.sections.size()));
+    bad(w, "sections",
+        "expected one section per station (" + std::to_string(m.r.size()) + "), got " +
+            std::to_string(m.sections.size()));
   for (std::size_t k = 0; k < m.sections.size(); ++k)
     validate(m.sections[k], w + ": sections[" + std::to_string(k) + "]");
   if (!m.twist.empty() && m.twist.size() != m.r.size())
@@ -185,8 +186,8 @@ NewtonReport BladeStructure::advance(double dt) {
 BladeStructure::Located BladeStructure::locate(double r) const {
   if (r > m_r.back() * (1.0 + 1e-12)) {
     std::ostringstream os;
-    os << m_model.name << ": span station r = " << r << " m is outboard of the tip ("
-       << m_r.back() << " m)";
+    os << m_model.name << ": span station r = " << r << " m is outboard of the tip (" << m_r.back()
+       << " m)";
     throw rw::InputError(os.str());
   }
   if (r <= m_r.front()) return {0, 0.0};
@@ -207,9 +208,7 @@ V3<double> BladeStructure::deflection(double r) const {
              scale(m_system.displacement(l.element + 1), l.weight));
 }
 
-V3<double> BladeStructure::position(double r) const {
-  return add(scale(m_span, r), deflection(r));
-}
+V3<double> BladeStructure::position(double r) const { return add(scale(m_span, r), deflection(r)); }
 
 V3<double> BladeStructure::velocity(double r) const {
   const Located l = locate(r);

@@ -26,15 +26,15 @@
 namespace rw::beam {
 
 struct BeamModel {
-  std::string name = "BeamModel";        // file or key path used in error messages
-  std::vector<double> r;                 // stations from the hub centre [m], increasing
+  std::string name = "BeamModel";           // file or key path used in error messages
+  std::vector<double> r;                    // stations from the hub centre [m], increasing
   std::vector<SectionProperties> sections;  // one per station, interpolated linearly between
-  std::vector<double> twist;             // pre-twist about b1 per station [rad] (empty: none)
-  int n_elements = 20;                   // equal elements from r.front() to r.back()
-  double precone = 0.0;                  // [rad], positive tip up
-  double pitch = 0.0;                    // initial pitch-bearing rotation [rad], nose up
-  double omega = 0.0;                    // rotor speed [rad/s]
-  V3<double> gravity{};                  // [m/s^2], hub frame a
+  std::vector<double> twist;                // pre-twist about b1 per station [rad] (empty: none)
+  int n_elements = 20;                      // equal elements from r.front() to r.back()
+  double precone = 0.0;                     // [rad], positive tip up
+  double pitch = 0.0;                       // initial pitch-bearing rotation [rad], nose up
+  double omega = 0.0;                       // rotor speed [rad/s]
+  V3<double> gravity{};                     // [m/s^2], hub frame a
 };
 
 // Throws rw::InputError naming model.name, the key and what was expected.
@@ -65,8 +65,8 @@ class BladeStructure {
   void set_jacobian_reuse(bool on) { m_system.set_jacobian_reuse(on); }
 
   V3<double> deflection(double r) const;
-  V3<double> position(double r) const;   // x0(r) + u(r)
-  M3<double> rotation(double r) const;   // B -> a
+  V3<double> position(double r) const;             // x0(r) + u(r)
+  M3<double> rotation(double r) const;             // B -> a
   V3<double> rotation_parameters(double r) const;  // Wiener-Milenkovic, B = R(c) b
   V3<double> velocity(double r) const;
   V3<double> angular_velocity(double r) const;
@@ -92,7 +92,7 @@ class BladeStructure {
   BeamModel m_model;
   std::vector<double> m_r;  // node stations [m]
   BeamSystem m_system;
-  V3<double> m_span{};      // unit vector of the reference line in a
+  V3<double> m_span{};  // unit vector of the reference line in a
 };
 
 }  // namespace rw::beam

@@ -10,10 +10,10 @@ BeamModel bo105_model(int n_elements) {
   s.I11 = 6.23e-4;  // kg m^2/m
   s.I22 = 8.89e-6;
   s.I33 = 6.10e-4;
-  s.EA = 1.64e6;    // N
-  s.GJ = 2.50e2;    // N m^2
-  s.EI2 = 1.90e2;   // flap
-  s.EI3 = 4.71e3;   // lag
+  s.EA = 1.64e6;   // N
+  s.GJ = 2.50e2;   // N m^2
+  s.EI2 = 1.90e2;  // flap
+  s.EI3 = 4.71e3;  // lag
   BeamModel m;
   m.name = "BO105 model blade (Table 2)";
   m.r = {0.44, 2.0};

@@ -1,16 +1,16 @@
 #pragma once
 // Forward-mode dual numbers with a fixed number of directions. The element residual is written once
-// as a template; evaluated on Dual<N> it returns the residual and its exact Jacobian with respect to
-// the N element unknowns in one pass (derivatives by the chain rule, not by differencing), which is
-// what Newton's method and the modal linearisation need.
+// as a template; evaluated on Dual<N> it returns the residual and its exact Jacobian with respect
+// to the N element unknowns in one pass (derivatives by the chain rule, not by differencing), which
+// is what Newton's method and the modal linearisation need.
 #include <array>
 
 namespace rw::beam {
 
 template <int N>
 struct Dual {
-  double v = 0.0;                // value
-  std::array<double, N> d{};    // d(value)/d(input k)
+  double v = 0.0;             // value
+  std::array<double, N> d{};  // d(value)/d(input k)
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: constants mix freely with duals
@@ -58,28 +58,66 @@ struct Dual {
   }
 };
 
-template <int N> Dual<N> operator+(Dual<N> a, const Dual<N>& b) { return a += b; }
-template <int N> Dual<N> operator-(Dual<N> a, const Dual<N>& b) { return a -= b; }
-template <int N> Dual<N> operator*(Dual<N> a, const Dual<N>& b) { return a *= b; }
-template <int N> Dual<N> operator/(Dual<N> a, const Dual<N>& b) { return a /= b; }
-template <int N> Dual<N> operator+(Dual<N> a, double s) { return a += s; }
-template <int N> Dual<N> operator+(double s, Dual<N> a) { return a += s; }
-template <int N> Dual<N> operator-(Dual<N> a, double s) { return a -= s; }
-template <int N> Dual<N> operator-(double s, const Dual<N>& a) {
+template <int N>
+Dual<N> operator+(Dual<N> a, const Dual<N>& b) {
+  return a += b;
+}
+template <int N>
+Dual<N> operator-(Dual<N> a, const Dual<N>& b) {
+  return a -= b;
+}
+template <int N>
+Dual<N> operator*(Dual<N> a, const Dual<N>& b) {
+  return a *= b;
+}
+template <int N>
+Dual<N> operator/(Dual<N> a, const Dual<N>& b) {
+  return a /= b;
+}
+template <int N>
+Dual<N> operator+(Dual<N> a, double s) {
+  return a += s;
+}
+template <int N>
+Dual<N> operator+(double s, Dual<N> a) {
+  return a += s;
+}
+template <int N>
+Dual<N> operator-(Dual<N> a, double s) {
+  return a -= s;
+}
+template <int N>
+Dual<N> operator-(double s, const Dual<N>& a) {
   Dual<N> r = -a;
   return r += s;
 }
-template <int N> Dual<N> operator*(Dual<N> a, double s) { return a *= s; }
-template <int N> Dual<N> operator*(double s, Dual<N> a) { return a *= s; }
-template <int N> Dual<N> operator/(Dual<N> a, double s) { return a *= (1.0 / s); }
-template <int N> Dual<N> operator/(double s, const Dual<N>& a) { return Dual<N>(s) /= a; }
-template <int N> Dual<N> operator-(Dual<N> a) {
+template <int N>
+Dual<N> operator*(Dual<N> a, double s) {
+  return a *= s;
+}
+template <int N>
+Dual<N> operator*(double s, Dual<N> a) {
+  return a *= s;
+}
+template <int N>
+Dual<N> operator/(Dual<N> a, double s) {
+  return a *= (1.0 / s);
+}
+template <int N>
+Dual<N> operator/(double s, const Dual<N>& a) {
+  return Dual<N>(s) /= a;
+}
+template <int N>
+Dual<N> operator-(Dual<N> a) {
   a *= -1.0;
   return a;
 }
 
 // Value of a plain number or of a dual (used where the code branches on values).
 inline double value_of(double x) { return x; }
-template <int N> double value_of(const Dual<N>& x) { return x.v; }
+template <int N>
+double value_of(const Dual<N>& x) {
+  return x.v;
+}
 
 }  // namespace rw::beam

@@ -11,8 +11,8 @@
 // section in B. Momenta [P; H] = mass [V; Omega] (kept as functions of V, Omega so sections with no
 // rotary inertia stay regular). Local equations:
 //   0..5   node-a share of force and moment equilibrium (a components)
-//   6..8   (u_b - u_a)/L = R C (e1 + gamma) - C e1                 (u' = C^T C^ab (e1+gamma) - C^ab e1)
-//   9..11  Qm(theta) (theta_b - theta_a)/L = C kappa                (R^T R' = (C kappa)~)
+//   6..8   (u_b - u_a)/L = R C (e1 + gamma) - C e1                 (u' = C^T C^ab (e1+gamma) - C^ab
+//   e1) 9..11  Qm(theta) (theta_b - theta_a)/L = C kappa                (R^T R' = (C kappa)~)
 //   12..14 V = (R C)^T (u_dot + w x (x0 + u))
 //   15..17 Omega = (R C)^T w + C^T Qm(theta) theta_dot
 //   18..23 node-b share of equilibrium
@@ -40,17 +40,21 @@ struct ElementInputs {
   const Mat6* compliance = nullptr;
   const Mat6* mass = nullptr;
   double mass_per_length = 0.0;
-  V3<double> cg{};            // centre of gravity in B [m]
-  V3<double> omega{};         // angular velocity of frame a [rad/s], a components
-  V3<double> gravity{};       // [m/s^2], a components
-  DistributedLoad load{};     // already scaled
-  double a0 = 0.0;            // rate coefficient
+  V3<double> cg{};         // centre of gravity in B [m]
+  V3<double> omega{};      // angular velocity of frame a [rad/s], a components
+  V3<double> gravity{};    // [m/s^2], a components
+  DistributedLoad load{};  // already scaled
+  double a0 = 0.0;         // rate coefficient
   std::array<double, 6> hist_a{}, hist_b{}, hist_momenta{};
   bool b_other_chart = false;  // express theta_b on theta_a's chart before averaging
 };
 
-template <class S> V3<S> v3(const S* p) { return {p[0], p[1], p[2]}; }
-template <class S> void put(S* p, const V3<S>& v) {
+template <class S>
+V3<S> v3(const S* p) {
+  return {p[0], p[1], p[2]};
+}
+template <class S>
+void put(S* p, const V3<S>& v) {
   p[0] = v[0];
   p[1] = v[1];
   p[2] = v[2];

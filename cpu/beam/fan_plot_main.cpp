@@ -7,13 +7,13 @@
 #include <iostream>
 
 #include "common/error.hpp"
-
 #include "common/units.hpp"
 #include "cpu/beam/bo105_blade.hpp"
 
 namespace {
 const char* kind(const rw::beam::BeamMode& m) {
-  if (m.flap_share >= m.lag_share && m.flap_share >= m.torsion_share && m.flap_share >= m.axial_share)
+  if (m.flap_share >= m.lag_share && m.flap_share >= m.torsion_share &&
+      m.flap_share >= m.axial_share)
     return "flap";
   if (m.lag_share >= m.torsion_share && m.lag_share >= m.axial_share) return "lag";
   return m.torsion_share >= m.axial_share ? "torsion" : "axial";
@@ -28,8 +28,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "CSV file to write");
   app.add_option("--elements", elements, "beam elements")->check(CLI::PositiveNumber);
   app.add_option("--modes", modes, "modes per speed")->check(CLI::PositiveNumber);
-  app.add_option("--points", points, "rotor speeds from 0 to max-fraction")->check(CLI::Range(2, 1000));
-  app.add_option("--max-fraction", max_fraction, "highest speed / nominal")->check(CLI::PositiveNumber);
+  app.add_option("--points", points, "rotor speeds from 0 to max-fraction")
+      ->check(CLI::Range(2, 1000));
+  app.add_option("--max-fraction", max_fraction, "highest speed / nominal")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     rw::beam::BladeStructure blade(rw::beam::bo105_model(elements));

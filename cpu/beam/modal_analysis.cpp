@@ -30,7 +30,8 @@ std::vector<BeamMode> modal_analysis(const BeamSystem& system, int count) {
   Eigen::MatrixXd b(m, m);                       // E^T X has the non-zero eigenvalues of X E^T
   for (int rr = 0; rr < m; ++rr) b.row(rr) = xmat.row(cols[rr]);
   Eigen::EigenSolver<Eigen::MatrixXd> es(b, true);
-  if (es.info() != Eigen::Success) throw rw::DivergenceError("beam modal analysis: eigen solver failed");
+  if (es.info() != Eigen::Success)
+    throw rw::DivergenceError("beam modal analysis: eigen solver failed");
 
   const Eigen::VectorXcd mu = es.eigenvalues();
   const double mu_max = mu.cwiseAbs().maxCoeff();

@@ -45,8 +45,8 @@ void validate(const SectionProperties& s, const std::string& where) {
   auto check = [&](double v, const char* key, bool strictly) {
     if (!std::isfinite(v) || (strictly ? !(v > 0.0) : !(v >= 0.0))) {
       std::ostringstream os;
-      os << where << ": key '" << key << "': expected a " << (strictly ? "positive" : "non-negative")
-         << " finite number, got " << v;
+      os << where << ": key '" << key << "': expected a "
+         << (strictly ? "positive" : "non-negative") << " finite number, got " << v;
       throw rw::InputError(os.str());
     }
   };

@@ -12,20 +12,20 @@ namespace rw::beam {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 struct SectionProperties {
-  double EA = 0.0;       // axial stiffness [N]
-  double GA2 = 1e12;     // shear stiffness, chordwise [N] (default: practically rigid)
-  double GA3 = 1e12;     // shear stiffness, flapwise [N]
-  double GJ = 0.0;       // torsional stiffness [N m^2]
-  double EI2 = 0.0;      // flap bending stiffness (about b2) [N m^2]
-  double EI3 = 0.0;      // lag bending stiffness (about b3) [N m^2]
+  double EA = 0.0;         // axial stiffness [N]
+  double GA2 = 1e12;       // shear stiffness, chordwise [N] (default: practically rigid)
+  double GA3 = 1e12;       // shear stiffness, flapwise [N]
+  double GJ = 0.0;         // torsional stiffness [N m^2]
+  double EI2 = 0.0;        // flap bending stiffness (about b2) [N m^2]
+  double EI3 = 0.0;        // lag bending stiffness (about b3) [N m^2]
   double tension_y = 0.0;  // tension-axis offset from the reference axis along b2 [m]
   double tension_z = 0.0;  // along b3 [m]
-  double mass = 0.0;     // mass per length [kg/m]
-  double I11 = 0.0;      // polar mass moment of inertia per length about the c.g. [kg m^2/m]
-  double I22 = 0.0;      // about the b2 axis through the c.g. (flap rotary inertia) [kg m^2/m]
-  double I33 = 0.0;      // about the b3 axis through the c.g. (lag rotary inertia) [kg m^2/m]
-  double cg_y = 0.0;     // centre-of-gravity offset from the reference axis along b2 [m]
-  double cg_z = 0.0;     // along b3 [m]
+  double mass = 0.0;       // mass per length [kg/m]
+  double I11 = 0.0;        // polar mass moment of inertia per length about the c.g. [kg m^2/m]
+  double I22 = 0.0;        // about the b2 axis through the c.g. (flap rotary inertia) [kg m^2/m]
+  double I33 = 0.0;        // about the b3 axis through the c.g. (lag rotary inertia) [kg m^2/m]
+  double cg_y = 0.0;       // centre-of-gravity offset from the reference axis along b2 [m]
+  double cg_z = 0.0;       // along b3 [m]
 };
 
 // Stiffness about the reference axis. The axial strain at the tension axis is

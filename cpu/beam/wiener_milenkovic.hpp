@@ -1,9 +1,9 @@
 #pragma once
 // Wiener-Milenkovic rotation parameters c = 4 tan(phi/4) n (rotation by phi about the unit axis n).
 // They are rational in c (no trigonometry inside the residual), regular up to phi = 2 pi and, once
-// rescaled past phi = pi, describe any rotation with |c| <= 4. Formulas: Bauchau, Flexible Multibody
-// Dynamics (Springer 2011), sec. 13.6; Yu & Blair, GEBT, Comput. Phys. Commun. 183 (2012), eq. (9).
-// All matrices are active rotations: a vector v turns into R(c) v.
+// rescaled past phi = pi, describe any rotation with |c| <= 4. Formulas: Bauchau, Flexible
+// Multibody Dynamics (Springer 2011), sec. 13.6; Yu & Blair, GEBT, Comput. Phys. Commun. 183
+// (2012), eq. (9). All matrices are active rotations: a vector v turns into R(c) v.
 #include <cmath>
 
 #include "cpu/beam/small_matrix.hpp"
@@ -11,7 +11,8 @@
 namespace rw::beam::wm {
 
 // R(c) = [(c0^2 - c.c) I + 2 c c^T + 2 c0 c~] / (4 - c0)^2 with c0 = 2 - c.c / 8.
-template <class S> M3<S> rotation_matrix(const V3<S>& c) {
+template <class S>
+M3<S> rotation_matrix(const V3<S>& c) {
   const S cc = dot(c, c);
   const S c0 = 2.0 - cc * 0.125;
   const S den = 4.0 - c0;
@@ -33,9 +34,11 @@ template <class S> M3<S> rotation_matrix(const V3<S>& c) {
 }
 
 // Tangent operators: axial(R^T dR) = Qm(c) dc (rate seen in the rotated, material frame) and
-// axial(dR R^T) = Qs(c) dc (spatial); Q = 2 [c0 I -/+ c~ + c c^T / 4] / (4 - c0)^2. Derived from the
-// unit quaternion q0 = c0 / (4 - c0), q = c / (4 - c0) and omega_material = 2 (q0 q' - q0' q - q x q').
-template <class S> M3<S> tangent(const V3<S>& c, double sign_of_skew) {
+// axial(dR R^T) = Qs(c) dc (spatial); Q = 2 [c0 I -/+ c~ + c c^T / 4] / (4 - c0)^2. Derived from
+// the unit quaternion q0 = c0 / (4 - c0), q = c / (4 - c0) and omega_material = 2 (q0 q' - q0' q -
+// q x q').
+template <class S>
+M3<S> tangent(const V3<S>& c, double sign_of_skew) {
   const S cc = dot(c, c);
   const S c0 = 2.0 - cc * 0.125;
   const S den = 4.0 - c0;
@@ -53,12 +56,19 @@ template <class S> M3<S> tangent(const V3<S>& c, double sign_of_skew) {
   q[2][1] += k * c[0];
   return q;
 }
-template <class S> M3<S> tangent_material(const V3<S>& c) { return tangent(c, -1.0); }
-template <class S> M3<S> tangent_spatial(const V3<S>& c) { return tangent(c, 1.0); }
+template <class S>
+M3<S> tangent_material(const V3<S>& c) {
+  return tangent(c, -1.0);
+}
+template <class S>
+M3<S> tangent_spatial(const V3<S>& c) {
+  return tangent(c, 1.0);
+}
 
 // The same rotation in the other chart: phi -> phi - 2 pi sign, c -> -16 c / (c.c). Used to rescale
 // parameters past |c| = 4 (phi = pi) and to bring two neighbouring values onto one chart.
-template <class S> V3<S> other_chart(const V3<S>& c) {
+template <class S>
+V3<S> other_chart(const V3<S>& c) {
   const S f = -16.0 / dot(c, c);
   return {c[0] * f, c[1] * f, c[2] * f};
 }
@@ -74,7 +84,8 @@ inline V3<double> from_axis_angle(const V3<double>& n, double phi) {
 // Rotation angle in [0, 2 pi) of the parameters c.
 inline double angle(const V3<double>& c) { return 4.0 * std::atan(0.25 * norm(c)); }
 
-// Parameters with |c| <= 4 for a proper rotation matrix (via the unit quaternion, Shepperd's method).
+// Parameters with |c| <= 4 for a proper rotation matrix (via the unit quaternion, Shepperd's
+// method).
 V3<double> from_matrix(const M3<double>& r);
 
 }  // namespace rw::beam::wm

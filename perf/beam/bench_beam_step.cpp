@@ -65,7 +65,12 @@ void BM_BeamSteadySolve(benchmark::State& state) {
   }
   state.counters["newton_per_solve"] = static_cast<double>(iterations) / solves;
 }
-BENCHMARK(BM_BeamSteadySolve)->Arg(10)->Arg(20)->Arg(40)->ArgName("elements")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BeamSteadySolve)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->ArgName("elements")
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "common/units.hpp"
-
 #include "cpu/beam/beam_system.hpp"
 
 namespace rw::beam::testing {

@@ -36,16 +36,17 @@ TEST(BladeStructure, CentrifugalRootForceAtNominalSpeed) {
   // straight coned line x = r cos(beta_p): F0 = m Omega^2 (R^2 - r0^2) / 2 cos(beta_p). The soft
   // EA (1.64e6 N, root strain 1.4 %) stretches the blade by u(r) = (m Omega^2 / 2 EA)
   // [R^2 (r - r0) - (r^3 - r0^3) / 3] cos^2(beta_p) (linear bar), adding m Omega^2 cos(beta_p)
-  // int u dr = 0.66 %. Left out: the flap-down bending (in-plane radius up by < 1e-3) and O(strain^2)
-  // (5e-5): tolerance 1e-3 relative.
+  // int u dr = 0.66 %. Left out: the flap-down bending (in-plane radius up by < 1e-3) and
+  // O(strain^2) (5e-5): tolerance 1e-3 relative.
   const BeamModel m = bo105_model(20);
   BladeStructure blade(m);
   blade.steady(5);
   const double om = m.omega, r0 = 0.44, R = 2.0, cb = std::cos(m.precone), mw2 = 0.948 * om * om;
   const double f0 = mw2 * (R * R - r0 * r0) / 2.0 * cb;
-  const double int_u = mw2 / (2 * 1.64e6) * cb * cb *
-                       (R * R * (R - r0) * (R - r0) / 2.0 -
-                        ((std::pow(R, 4) - std::pow(r0, 4)) / 12.0 - r0 * r0 * r0 * (R - r0) / 3.0));
+  const double int_u =
+      mw2 / (2 * 1.64e6) * cb * cb *
+      (R * R * (R - r0) * (R - r0) / 2.0 -
+       ((std::pow(R, 4) - std::pow(r0, 4)) / 12.0 - r0 * r0 * r0 * (R - r0) / 3.0));
   const double expected = f0 + mw2 * cb * int_u;
   EXPECT_NEAR(-blade.root_force()[0] / expected, 1.0, 1e-3);
   // Precone with centrifugal force and no lift: the blade bends down towards the rotor plane.
@@ -71,9 +72,9 @@ TEST(BladeStructure, PitchRampIsARigidRotationWithItsRate) {
   const double theta = rate * 40 * dt;
   const V3<double> span{std::cos(m.precone), 0.0, std::sin(m.precone)};
   for (double r : {0.44, 1.2, 1.73, 2.0}) {
-    const M3<double> expect = mul(wm::rotation_matrix(wm::from_axis_angle(span, theta)),
-                                  mul_dd(rotation_y(-m.precone),
-                                         rotation_x(-4.0 * deg * (r - 0.44))));
+    const M3<double> expect =
+        mul(wm::rotation_matrix(wm::from_axis_angle(span, theta)),
+            mul_dd(rotation_y(-m.precone), rotation_x(-4.0 * deg * (r - 0.44))));
     const M3<double> got = blade.rotation(r);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) EXPECT_NEAR(got[i][j], expect[i][j], 1e-8) << "r " << r;

@@ -32,7 +32,8 @@ BeamSystem random_system(std::mt19937& g) {
   CurveDescription c;
   c.position = [](double t) { return V3<double>{0.3 + t, 0.1 * std::sin(t), 0.05 * t * t}; };
   c.frame = [](double t) {
-    return mul_dd(rotation_y(-0.05 - 0.1 * t), mul_dd(rotation_z(0.1 * std::cos(t)), rotation_x(0.3 * t)));
+    return mul_dd(rotation_y(-0.05 - 0.1 * t),
+                  mul_dd(rotation_z(0.1 * std::cos(t)), rotation_x(0.3 * t)));
   };
   c.section = [s](double) { return s; };
   BeamSystem sys(build_mesh(c, uniform_arc(1.2, 4)));

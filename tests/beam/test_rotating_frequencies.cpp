@@ -35,14 +35,11 @@ TEST(BeamModal, UniformRotatingCantileverMatchesTable) {
   struct Row {
     double lambda, f1, f2, f3, lag1;
   };
-  const Row table[] = {{0, 3.51602, 22.03449, 61.69721, 3.51602},
-                       {1, 3.68165, 22.18101, 61.84176, 3.54324},
-                       {2, 4.13732, 22.61492, 62.27318, 3.62180},
-                       {4, 5.58500, 24.27335, 63.96676, 3.89772},
-                       {6, 7.36037, 26.80908, 66.68391, 4.26323},
-                       {8, 9.25684, 29.99538, 70.29296, 4.65715},
-                       {10, 11.20233, 33.64037, 74.64929, 5.04897},
-                       {12, 13.17015, 37.60311, 79.61448, 5.4270}};
+  const Row table[] = {
+      {0, 3.51602, 22.03449, 61.69721, 3.51602},   {1, 3.68165, 22.18101, 61.84176, 3.54324},
+      {2, 4.13732, 22.61492, 62.27318, 3.62180},   {4, 5.58500, 24.27335, 63.96676, 3.89772},
+      {6, 7.36037, 26.80908, 66.68391, 4.26323},   {8, 9.25684, 29.99538, 70.29296, 4.65715},
+      {10, 11.20233, 33.64037, 74.64929, 5.04897}, {12, 13.17015, 37.60311, 79.61448, 5.4270}};
   for (const Row& row : table) {
     // Meshes of 20 and 40 elements, Richardson-extrapolated with the observed second order.
     // Tolerances (relative): 1e-4 for the first flap and lag modes, 2e-4 for flap 2 and 5e-4 for
@@ -68,7 +65,8 @@ TEST(BeamModal, UniformRotatingCantileverMatchesTable) {
 
 TEST(BeamModal, FrequencyConvergesAtSecondOrder) {
   // Third flap mode at lambda = 12 on 10, 20, 40 elements: observed order within 0.2 of 2.
-  const auto a = rotating_frequencies(10, 12.0, false, 3), b = rotating_frequencies(20, 12.0, false, 3),
+  const auto a = rotating_frequencies(10, 12.0, false, 3),
+             b = rotating_frequencies(20, 12.0, false, 3),
              c = rotating_frequencies(40, 12.0, false, 3);
   EXPECT_NEAR(testing::observed_order(a[2], b[2], c[2]), 2.0, 0.2);
   EXPECT_NEAR(testing::observed_order(a[0], b[0], c[0]), 2.0, 0.2);
