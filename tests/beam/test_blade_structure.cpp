@@ -56,32 +56,40 @@ TEST(BladeStructure, CentrifugalRootForceAtNominalSpeed) {
 TEST(BladeStructure, PitchRampIsARigidRotationWithItsRate) {
   // No loads, no rotation, no inertia (a massless blade follows its root quasi-statically, so a
   // ramp from rest excites no torsional vibration): a pitch ramp at 0.5 rad/s turns every section
-  // rigidly about the coned reference line. After 40 steps the orientation equals
-  // R_span(theta) b(r) and the angular velocity is 0.5 rad/s along the span (backward Euler and
-  // BDF2 are exact for a linear ramp; 1e-8 covers the Newton tolerance).
+  // rigidly about the coned reference line: orientation R_span(theta) b(r) to the Newton tolerance
+  // (1e-8) and angular velocity 0.5 rad/s along the span. The rate comes from BDF2 on the
+  // parameters c = 4 tan(theta / 4), which are not linear in time: truncation (dt^2 / 3) |c'''|
+  // stays below 2e-5 of the rate up to 3.5 rad at dt = 0.025 s (observed 7e-6): tolerance 5e-5.
+  // The ramp goes to 3.5 rad, past pi: the free nodes' parameters are
+  // rescaled during the run while the prescribed root stays on its chart, which exercises the
+  // chart matching inside the elements, in the histories and in the readers.
   BeamModel m = bo105_model(10);
   m.omega = 0.0;
   for (SectionProperties& s : m.sections) s.mass = s.I11 = s.I22 = s.I33 = 0.0;
   BladeStructure blade(m);
   blade.steady(1);
-  const double rate = 0.5, dt = 1e-3;
-  for (int k = 1; k <= 40; ++k) {
+  const double rate = 0.5, dt = 0.025;
+  const V3<double> span{std::cos(m.precone), 0.0, std::sin(m.precone)};
+  for (int k = 1; k <= 140; ++k) {
     blade.set_pitch(rate * k * dt);
     blade.advance(dt);
+    if (k % 35 != 0) continue;
+    const double theta = rate * k * dt;
+    for (double r : {0.44, 1.2, 1.73, 2.0}) {
+      const M3<double> expect =
+          mul(wm::rotation_matrix(wm::from_axis_angle(span, theta)),
+              mul_dd(rotation_y(-m.precone), rotation_x(-4.0 * deg * (r - 0.44))));
+      const M3<double> got = blade.rotation(r);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          EXPECT_NEAR(got[i][j], expect[i][j], 1e-8) << "r " << r << " theta " << theta;
+      const V3<double> w = blade.angular_velocity(r);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(w[c], rate * span[c], 5e-5 * rate) << "r " << r;
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(blade.velocity(r)[c], 0.0, 1e-8);
+    }
   }
-  const double theta = rate * 40 * dt;
-  const V3<double> span{std::cos(m.precone), 0.0, std::sin(m.precone)};
-  for (double r : {0.44, 1.2, 1.73, 2.0}) {
-    const M3<double> expect =
-        mul(wm::rotation_matrix(wm::from_axis_angle(span, theta)),
-            mul_dd(rotation_y(-m.precone), rotation_x(-4.0 * deg * (r - 0.44))));
-    const M3<double> got = blade.rotation(r);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) EXPECT_NEAR(got[i][j], expect[i][j], 1e-8) << "r " << r;
-    const V3<double> w = blade.angular_velocity(r);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(w[k], rate * span[k], 1e-7) << "r " << r;
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(blade.velocity(r)[k], 0.0, 1e-8);
-  }
+  // The tip parameters were indeed rescaled (|c| <= 4 although the angle is 3.5 rad > pi).
+  EXPECT_LE(wm::norm(blade.system().rotation_parameters(10)), 4.0);
 }
 
 TEST(BladeStructure, BadInputNamesTheKey) {
