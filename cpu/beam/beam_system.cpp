@@ -368,10 +368,17 @@ NewtonReport BeamSystem::newton(const RateModel& rates) {
 }
 
 NewtonReport BeamSystem::solve_steady(int load_steps) {
+  if (load_steps < 1) throw rw::InputError("beam: load_steps: expected at least 1");
   NewtonReport total;
   for (int s = 1; s <= load_steps; ++s) {
     m_load_factor = static_cast<double>(s) / load_steps;
-    const NewtonReport rep = newton(steady_rates());
+    NewtonReport rep;
+    try {
+      rep = newton(steady_rates());
+    } catch (...) {
+      m_load_factor = 1.0;  // leave the loads as the caller set them
+      throw;
+    }
     total.iterations = rep.iterations;
     total.jacobians += rep.jacobians;
     total.total_iterations += rep.iterations;
