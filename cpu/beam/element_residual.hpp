@@ -1,7 +1,7 @@
 #pragma once
 // Residual of one element of the mixed variational intrinsic formulation (Hodges, Int. J. Solids
 // Struct. 26(11), 1990; in the rotating frame as Shang 1995; discrete form of the GEBT/GXBeam
-// family: Yu & Blair, Comput. Phys. Commun. 183, 2012, eqs. 26-33). Written once as a template: on
+// family: Yu & Blair, Comput. Phys. Commun. 183, 2012). Written once as a template: on
 // doubles it is the residual, on Dual<24> it also yields the exact element Jacobian.
 //
 // Element i joins nodes a = i and b = i + 1. Local unknowns (the global order, contiguous):
@@ -11,8 +11,8 @@
 // section in B. Momenta [P; H] = mass [V; Omega] (kept as functions of V, Omega so sections with no
 // rotary inertia stay regular). Local equations:
 //   0..5   node-a share of force and moment equilibrium (a components)
-//   6..8   (u_b - u_a)/L = R C (e1 + gamma) - C e1                 (u' = C^T C^ab (e1+gamma) - C^ab
-//   e1) 9..11  Qm(theta) (theta_b - theta_a)/L = C kappa                (R^T R' = (C kappa)~)
+//   6..8   (u_b - u_a) / L = R C (e1 + gamma) - C e1      from u' = R C (e1 + gamma) - C e1
+//   9..11  Qm(theta) (theta_b - theta_a) / L = C kappa    from R^T R' = (C kappa)~
 //   12..14 V = (R C)^T (u_dot + w x (x0 + u))
 //   15..17 Omega = (R C)^T w + C^T Qm(theta) theta_dot
 //   18..23 node-b share of equilibrium

@@ -29,14 +29,14 @@ struct SectionProperties {
 };
 
 // Stiffness about the reference axis. The axial strain at the tension axis is
-// gamma11 + z_t kappa2 - y_t kappa3 (Hodges, Nonlinear Composite Beam Theory, AIAA 2006, sec. 4.1),
+// gamma11 + z_t kappa2 - y_t kappa3 (Hodges, Nonlinear Composite Beam Theory, AIAA 2006),
 // so S = A^T diag(EA, GA2, GA3, GJ, EI2, EI3) A; the shear centre is taken on the reference axis.
 Mat6 stiffness_matrix(const SectionProperties& s);
 // Compliance S^-1 (the mixed formulation needs strains from resultants).
 Mat6 compliance_matrix(const SectionProperties& s);
 // Mass matrix about the reference point: [P; H] = M [V; Omega] with P = m (V + Omega x xi) and
 // H = m xi x V + I_ref Omega, xi = (0, cg_y, cg_z) and I_ref = I_cg + m (xi.xi 1 - xi xi^T)
-// (Hodges 2006, sec. 5.3).
+// (rigid-section kinematics of the cross-section mass).
 Mat6 mass_matrix(const SectionProperties& s);
 
 // Throws rw::InputError naming `where` (file/key) and the offending field if a value is

@@ -2,8 +2,8 @@
 // Wiener-Milenkovic rotation parameters c = 4 tan(phi/4) n (rotation by phi about the unit axis n).
 // They are rational in c (no trigonometry inside the residual), regular up to phi = 2 pi and, once
 // rescaled past phi = pi, describe any rotation with |c| <= 4. Formulas: Bauchau, Flexible
-// Multibody Dynamics (Springer 2011), sec. 13.6; Yu & Blair, GEBT, Comput. Phys. Commun. 183
-// (2012), eq. (9). All matrices are active rotations: a vector v turns into R(c) v.
+// Multibody Dynamics (Springer 2011); Yu & Blair, GEBT, Comput. Phys. Commun. 183
+// (2012). All matrices are active rotations: a vector v turns into R(c) v.
 #include <cmath>
 
 #include "cpu/beam/small_matrix.hpp"
