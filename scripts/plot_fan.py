@@ -21,17 +21,20 @@ def main(argv):
     if not rows:
         print(f"{argv[1]}: no data rows")
         return 1
-    # Follow each mode index across speeds (modes are sorted by frequency at each speed).
-    modes = {}
+    # Follow each family across speeds: the n-th flap (lag, torsion, axial) mode at every speed,
+    # modes being sorted by frequency within a speed.
+    modes, seen = {}, {}
     for r in rows:
-        modes.setdefault(int(r["mode"]), []).append(r)
+        key = (r["rpm_fraction"], r["kind"])
+        seen[key] = seen.get(key, 0) + 1
+        modes.setdefault((r["kind"], seen[key]), []).append(r)
     styles = {"flap": ("tab:blue", "o"), "lag": ("tab:red", "s"), "torsion": ("tab:green", "^"),
               "axial": ("tab:gray", "d")}
     fig, ax = plt.subplots(figsize=(7, 6))
-    for _, pts in sorted(modes.items()):
+    for (kind, _), pts in sorted(modes.items()):
         x = [100 * float(p["rpm_fraction"]) for p in pts]
         y = [float(p["per_rev_nominal"]) for p in pts]
-        ax.plot(x, y, color="0.6", lw=0.8)
+        ax.plot(x, y, color=styles[kind][0], lw=0.8, alpha=0.5)
         for kind, (color, marker) in styles.items():
             xs = [xi for xi, p in zip(x, pts) if p["kind"] == kind]
             ys = [yi for yi, p in zip(y, pts) if p["kind"] == kind]
