@@ -1,0 +1,221 @@
+#include "cpu/acoustics/noise_evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+#include "cpu/acoustics/f1a_kernels.hpp"
+#include "cpu/acoustics/retarded_time.hpp"
+
+namespace rw::acoustics {
+namespace {
+
+// Interpolates p(t) at time tq from the nodes t[k-1..k+2] (cubic Lagrange on the uneven
+// reception times, error O(dt^4)) or t[k..k+1] (linear, O(dt^2)). t, p: pointers such that
+// t[k-1] ... t[k+2] are valid.
+double interpolate(const double* t, const double* p, int k, double tq, Interpolation how) {
+  if (how == Interpolation::linear) {
+    const double w = (tq - t[k]) / (t[k + 1] - t[k]);
+    return p[k] + w * (p[k + 1] - p[k]);
+  }
+  double sum = 0.0;
+  for (int i = k - 1; i <= k + 2; ++i) {
+    double w = 1.0;
+    for (int m = k - 1; m <= k + 2; ++m)
+      if (m != i) w *= (tq - t[m]) / (t[i] - t[m]);
+    sum += w * p[i];
+  }
+  return sum;
+}
+
+// One observer's state while the elements are folded in.
+struct ObserverWork {
+  Vec3 x0;
+  Vec3 v_obs;
+  double c;
+  // Uniform grid ts + j dtg, j < n (periodic: j taken mod n), or explicit times.
+  double ts = 0.0, dtg = 0.0;
+  int n = 0;
+  const std::vector<double>* explicit_t = nullptr;
+  bool periodic = false;
+  Interpolation how = Interpolation::cubic;
+  // Extended arrays: index i holds source step k = i - 1 (so k = -1 .. n_steps + 1 fit).
+  std::vector<double> t_ext, p_ext;
+};
+
+// Delay and relative vector for sample y emitted at tau.
+inline double reception(const ObserverWork& w, double tau, const Vec3& y, Vec3& rvec) {
+  const Vec3 d = w.x0 + tau * w.v_obs - y;
+  const double s = emission_delay_s(d, w.v_obs, w.c);
+  rvec = d + s * w.v_obs;
+  return tau + s;
+}
+
+// Folds the element's series (already in w.t_ext / w.p_ext) into out.
+void accumulate(ObserverWork& w, int n_steps, std::vector<double>& out) {
+  const double* t = w.t_ext.data() + 1;  // t[k], k = -1 .. n_steps + 1
+  const double* p = w.p_ext.data() + 1;
+  if (w.explicit_t) {
+    for (std::size_t j = 0; j < w.explicit_t->size(); ++j) {
+      const double tq = (*w.explicit_t)[j];
+      // Interval k with t[k] <= tq < t[k+1], stencil k-1..k+2 inside 0..n_steps-1.
+      const double* it = std::upper_bound(t, t + n_steps, tq);
+      const int k = static_cast<int>(it - t) - 1;
+      if (k < 1 || k > n_steps - 3)
+        throw Error("evaluate_noise: observer time " + std::to_string(tq) +
+                    " s lies outside the window covered by the source history");
+      out[j] += interpolate(t, p, k, tq, w.how);
+    }
+    return;
+  }
+  const int k_begin = w.periodic ? 0 : 1;
+  const int k_end = w.periodic ? n_steps : n_steps - 2;  // intervals [t_k, t_k+1), k < k_end
+  for (int k = k_begin; k < k_end; ++k) {
+    // Grid points in [t_k, t_k+1): each point falls in exactly one interval.
+    long j_lo = static_cast<long>(std::ceil((t[k] - w.ts) / w.dtg));
+    long j_hi = static_cast<long>(std::ceil((t[k + 1] - w.ts) / w.dtg)) - 1;
+    if (!w.periodic) {
+      j_lo = std::max(j_lo, 0L);
+      j_hi = std::min(j_hi, static_cast<long>(w.n) - 1);
+    }
+    for (long j = j_lo; j <= j_hi; ++j) {
+      const double tq = w.ts + j * w.dtg;
+      const long jj = w.periodic ? ((j % w.n) + w.n) % w.n : j;
+      out[jj] += interpolate(t, p, k, tq, w.how);
+    }
+  }
+}
+
+// Fills w.t_ext / w.p_ext for one element, extending periodically when asked.
+template <class Sample, class Pressure>
+void element_series(ObserverWork& w, const EmissionSet& es, const Sample* samples,
+                    Pressure pressure) {
+  const int n = es.n_steps;
+  for (int k = 0; k < n; ++k) {
+    const double tau = es.tau0_s + k * es.dtau_s;
+    Vec3 rvec;
+    w.t_ext[k + 1] = reception(w, tau, samples[k].y_m, rvec);
+    w.p_ext[k + 1] = pressure(samples[k], rvec);
+  }
+  if (es.periodic) {
+    const double period = es.period_s();
+    w.t_ext[0] = w.t_ext[n] - period;
+    w.p_ext[0] = w.p_ext[n];
+    w.t_ext[n + 1] = w.t_ext[1] + period;
+    w.p_ext[n + 1] = w.p_ext[1];
+    w.t_ext[n + 2] = w.t_ext[2] + period;
+    w.p_ext[n + 2] = w.p_ext[2];
+  }
+}
+
+}  // namespace
+
+Vec3 observer_position(const Vec3& x0_m, const HubMotion& motion, double t_s) {
+  return x0_m + t_s * observer_velocity(motion);
+}
+
+NoiseResult evaluate_noise(const EmissionSet& es, const ObserverSet& observers,
+                           const Medium& medium, const HubMotion& motion,
+                           const ObserverTimeGrid& grid) {
+  const int n = es.n_steps;
+  if (n < 4) throw Error("evaluate_noise: at least 4 source time steps are needed");
+  if (grid.mode == ObserverTimeGrid::Mode::periodic && !es.periodic)
+    throw Error("evaluate_noise: a periodic observer grid needs a periodic source history");
+  if (es.periodic && !motion.observers_move_with_hub && norm(motion.hub_velocity_m_s) > 0.0)
+    throw Error(
+        "evaluate_noise: ground-fixed observers of a moving hub receive an aperiodic signal; "
+        "give an aperiodic source history spanning the time of interest");
+  if (grid.mode != ObserverTimeGrid::Mode::explicit_times && grid.n_samples < 2)
+    throw Error("evaluate_noise: at least 2 observer time samples are needed");
+  const double c = medium.sound_speed_m_s;
+  const double rho0 = medium.density_kg_m3;
+  const Vec3 v_obs = observer_velocity(motion);
+  if (norm(v_obs) >= c || norm(motion.hub_velocity_m_s) >= c)
+    throw Error("evaluate_noise: hub and observers must move subsonically");
+
+  NoiseResult result;
+  result.periodic = grid.mode == ObserverTimeGrid::Mode::periodic;
+  result.period_s = result.periodic ? es.period_s() : 0.0;
+  const int n_obs = static_cast<int>(observers.positions_m.size());
+  result.signals.resize(n_obs);
+  const std::size_t n_thk = es.thickness_elements();
+  const std::size_t n_cpt = es.compact_elements();
+  const std::size_t n_ld = es.loading_elements();
+
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int o = 0; o < n_obs; ++o) {
+    ObserverWork w;
+    w.x0 = observers.positions_m[o];
+    w.v_obs = v_obs;
+    w.c = c;
+    w.how = grid.interpolation;
+    w.periodic = es.periodic && grid.mode == ObserverTimeGrid::Mode::periodic;
+    w.t_ext.assign(n + 3, 0.0);
+    w.p_ext.assign(n + 3, 0.0);
+    ObserverSignal& sig = result.signals[o];
+
+    if (grid.mode == ObserverTimeGrid::Mode::explicit_times) {
+      w.explicit_t = &grid.times_s;
+      sig.t_s = grid.times_s;
+    } else if (grid.mode == ObserverTimeGrid::Mode::periodic) {
+      // Start one hub-distance delay after the first emission (any start would do).
+      const Vec3 hub0 = es.tau0_s * motion.hub_velocity_m_s;
+      Vec3 rvec;
+      w.ts = reception(w, es.tau0_s, hub0, rvec);
+      w.n = grid.n_samples;
+      w.dtg = es.period_s() / w.n;
+    } else {
+      // Window every element covers with a full cubic stencil: samples 1 .. n-2.
+      double lo = -std::numeric_limits<double>::infinity();
+      double hi = std::numeric_limits<double>::infinity();
+      auto cover = [&](const auto& samples, std::size_t count) {
+        for (std::size_t e = 0; e < count; ++e) {
+          Vec3 rv;
+          const auto& a = samples[e * n + 1];
+          const auto& b = samples[e * n + n - 2];
+          lo = std::max(lo, reception(w, es.tau0_s + es.dtau_s, a.y_m, rv));
+          hi = std::min(hi, reception(w, es.tau0_s + (n - 2) * es.dtau_s, b.y_m, rv));
+        }
+      };
+      cover(es.thickness, n_thk);
+      cover(es.compact_thickness, n_cpt);
+      cover(es.loading, n_ld);
+      w.n = grid.n_samples;
+      w.ts = lo;
+      w.dtg = (hi - lo) / (w.n - 1) * (1.0 - 1e-12);  // keep the last point strictly inside
+    }
+    if (!w.explicit_t) {
+      sig.t_s.resize(w.n);
+      for (int j = 0; j < w.n; ++j) sig.t_s[j] = w.ts + j * w.dtg;
+    }
+    sig.thickness_pa.assign(sig.t_s.size(), 0.0);
+    sig.loading_pa.assign(sig.t_s.size(), 0.0);
+
+    for (std::size_t e = 0; e < n_thk; ++e) {
+      element_series(w, es, &es.thickness[e * n], [&](const ThicknessSample& s, const Vec3& rv) {
+        const EmissionGeometry g = emission_geometry(rv, s.v_m_s, s.a_m_s2, c);
+        return f1a_thickness_pa(g, s.q_kg_s, s.q_dot_kg_s2, c);
+      });
+      accumulate(w, n, sig.thickness_pa);
+    }
+    for (std::size_t e = 0; e < n_cpt; ++e) {
+      element_series(w, es, &es.compact_thickness[e * n],
+                     [&](const CompactThicknessSample& s, const Vec3& rv) {
+                       return compact_thickness_pa(rv, s.v_m_s, s.a_m_s2, s.j_m_s3, s.volume_m3,
+                                                   rho0, c);
+                     });
+      accumulate(w, n, sig.thickness_pa);
+    }
+    for (std::size_t e = 0; e < n_ld; ++e) {
+      element_series(w, es, &es.loading[e * n], [&](const LoadingSample& s, const Vec3& rv) {
+        const EmissionGeometry g = emission_geometry(rv, s.v_m_s, s.a_m_s2, c);
+        return f1a_loading_pa(g, s.v_m_s, s.force_n, s.force_dot_n_s, c);
+      });
+      accumulate(w, n, sig.loading_pa);
+    }
+  }
+  return result;
+}
+
+}  // namespace rw::acoustics

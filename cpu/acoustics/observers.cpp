@@ -1,0 +1,69 @@
+#include "cpu/acoustics/observers.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "common/units.hpp"
+
+namespace rw::acoustics {
+
+ObserverSet point_observers(const std::vector<Vec3>& points_m) {
+  ObserverSet s;
+  s.positions_m = points_m;
+  s.layout = "points";
+  s.n_u = static_cast<int>(points_m.size());
+  s.n_v = 1;
+  return s;
+}
+
+ObserverSet line_observers(const Vec3& start_m, const Vec3& end_m, int n) {
+  if (n < 2) throw Error("line_observers: at least 2 points are needed");
+  ObserverSet s;
+  s.layout = "line";
+  s.n_u = n;
+  s.n_v = 1;
+  const double length = norm(end_m - start_m);
+  for (int i = 0; i < n; ++i) {
+    const double f = static_cast<double>(i) / (n - 1);
+    s.positions_m.push_back(start_m + f * (end_m - start_m));
+    s.u_coord.push_back(f * length);
+  }
+  return s;
+}
+
+ObserverSet plane_observers(const Vec3& centre_m, const Vec3& u_axis, const Vec3& v_axis,
+                            double half_u_m, double half_v_m, int n_u, int n_v) {
+  if (n_u < 2 || n_v < 2) throw Error("plane_observers: at least 2 x 2 points are needed");
+  const Vec3 eu = u_axis / norm(u_axis);
+  Vec3 ev = v_axis - dot(v_axis, eu) * eu;  // Gram-Schmidt so the grid is rectangular
+  ev = ev / norm(ev);
+  ObserverSet s;
+  s.layout = "plane";
+  s.n_u = n_u;
+  s.n_v = n_v;
+  for (int i = 0; i < n_u; ++i) s.u_coord.push_back(-half_u_m + 2.0 * half_u_m * i / (n_u - 1));
+  for (int j = 0; j < n_v; ++j) s.v_coord.push_back(-half_v_m + 2.0 * half_v_m * j / (n_v - 1));
+  for (int j = 0; j < n_v; ++j)
+    for (int i = 0; i < n_u; ++i) s.positions_m.push_back(centre_m + s.u_coord[i] * eu + s.v_coord[j] * ev);
+  return s;
+}
+
+ObserverSet sphere_observers(const Vec3& centre_m, double radius_m, int n_polar, int n_azimuth) {
+  if (n_polar < 2 || n_azimuth < 1) throw Error("sphere_observers: need n_polar >= 2, n_azimuth >= 1");
+  ObserverSet s;
+  s.layout = "sphere";
+  s.n_u = n_polar;
+  s.n_v = n_azimuth;
+  for (int i = 0; i < n_polar; ++i) s.u_coord.push_back(pi * i / (n_polar - 1));
+  for (int j = 0; j < n_azimuth; ++j) s.v_coord.push_back(2.0 * pi * j / n_azimuth);
+  for (int j = 0; j < n_azimuth; ++j)
+    for (int i = 0; i < n_polar; ++i) {
+      const double th = s.u_coord[i], ph = s.v_coord[j];
+      s.positions_m.push_back(centre_m + radius_m * Vec3{std::sin(th) * std::cos(ph),
+                                                         std::sin(th) * std::sin(ph),
+                                                         std::cos(th)});
+    }
+  return s;
+}
+
+}  // namespace rw::acoustics

@@ -1,0 +1,3 @@
+rw_add_test(acoustics_tests
+  SOURCES anopp2_comparison_test.cpp
+  LIBS rw_acoustics)
