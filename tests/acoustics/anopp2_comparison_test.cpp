@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,7 @@ TEST_P(Anopp2Comparison, ThicknessAndLoadingWithinOnePercentOfPeakToPeak) {
   grid.times_s = t_ref;
   const NoiseResult res = evaluate_noise(es, obs, medium, motion, grid);
   const ObserverSignal& sig = res.signals[0];
+  if (std::getenv("RW_DUMP")) { FILE* f = std::fopen(std::getenv("RW_DUMP"), "w"); for (std::size_t i = 0; i < t_ref.size(); ++i) std::fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g\n", t_ref[i], sig.thickness_pa[i], pt_ref[i], sig.loading_pa[i], pl_ref[i]); std::fclose(f); }
 
   auto scaled_max_error = [](const std::vector<double>& p, const std::vector<double>& pref) {
     const auto [mn, mx] = std::minmax_element(pref.begin(), pref.end());
