@@ -25,16 +25,23 @@ struct EmissionGeometry {
   double m2;            // |M|^2
 };
 
+// r_m = |rvec| when the caller knows it (the delay gives r = c (t - tau)), saving a square root.
+RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, double r_m, const Vec3& v,
+                                         const Vec3& a, double c) {
+  EmissionGeometry g{};
+  const double inv_c = 1.0 / c;
+  g.r_m = r_m;
+  g.rhat = rvec * (1.0 / r_m);
+  g.mr = dot(v, g.rhat) * inv_c;
+  g.one_minus_mr = 1.0 - g.mr;
+  g.mr_dot_1_s = dot(a, g.rhat) * inv_c;
+  g.m2 = dot(v, v) * (inv_c * inv_c);
+  return g;
+}
+
 RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, const Vec3& v, const Vec3& a,
                                          double c) {
-  EmissionGeometry g{};
-  g.r_m = norm(rvec);
-  g.rhat = rvec / g.r_m;
-  g.mr = dot(v, g.rhat) / c;
-  g.one_minus_mr = 1.0 - g.mr;
-  g.mr_dot_1_s = dot(a, g.rhat) / c;
-  g.m2 = dot(v, v) / (c * c);
-  return g;
+  return emission_geometry(rvec, norm(rvec), v, a, c);
 }
 
 // Thickness term of one surface element with source strength q = rho0 v_n dS (kg/s) and its
@@ -42,10 +49,11 @@ RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, const Vec3& v, const 
 // Farassat 1998 eq. 5, thickness part):
 //   4 pi p_T = q_dot / (r (1-M_r)^2) + q (r M_r_dot + c (M_r - M^2)) / (r^2 (1-M_r)^3).
 RW_HD double f1a_thickness_pa(const EmissionGeometry& g, double q, double q_dot, double c) {
-  const double d = g.one_minus_mr;
-  const double t1 = q_dot / (g.r_m * d * d);
-  const double t2 = q * (g.r_m * g.mr_dot_1_s + c * (g.mr - g.m2)) / (g.r_m * g.r_m * d * d * d);
-  return (t1 + t2) / (4.0 * pi);
+  const double inv_rd = 1.0 / (g.r_m * g.one_minus_mr);
+  const double inv_rd2 = inv_rd / g.one_minus_mr;  // 1 / (r (1-M_r)^2)
+  const double t1 = q_dot * inv_rd2;
+  const double t2 = q * (g.r_m * g.mr_dot_1_s + c * (g.mr - g.m2)) * inv_rd2 * inv_rd;
+  return (t1 + t2) * (1.0 / (4.0 * pi));
 }
 
 // Loading term of one element carrying the force F (N) on the fluid and its rate F_dot (N/s)
@@ -54,14 +62,16 @@ RW_HD double f1a_thickness_pa(const EmissionGeometry& g, double q, double q_dot,
 //              + F_r (r M_r_dot + c (M_r - M^2)) / (c r^2 (1-M_r)^3).
 RW_HD double f1a_loading_pa(const EmissionGeometry& g, const Vec3& v, const Vec3& force,
                             const Vec3& force_dot, double c) {
-  const double d = g.one_minus_mr;
+  const double inv_c = 1.0 / c;
   const double fr = dot(force, g.rhat);
-  const double fm = dot(force, v) / c;
-  const double r = g.r_m;
-  const double t1 = dot(force_dot, g.rhat) / (c * r * d * d);
-  const double t2 = (fr - fm) / (r * r * d * d);
-  const double t3 = fr * (r * g.mr_dot_1_s + c * (g.mr - g.m2)) / (c * r * r * d * d * d);
-  return (t1 + t2 + t3) / (4.0 * pi);
+  const double fm = dot(force, v) * inv_c;
+  const double inv_rd = 1.0 / (g.r_m * g.one_minus_mr);
+  const double inv_rd2 = inv_rd / g.one_minus_mr;  // 1 / (r (1-M_r)^2)
+  const double inv_r = g.one_minus_mr * inv_rd;
+  const double t1 = dot(force_dot, g.rhat) * inv_c * inv_rd2;
+  const double t2 = (fr - fm) * inv_r * inv_rd2;
+  const double t3 = fr * (g.r_m * g.mr_dot_1_s + c * (g.mr - g.m2)) * inv_c * inv_rd2 * inv_rd;
+  return (t1 + t2 + t3) * (1.0 / (4.0 * pi));
 }
 
 // Thickness noise of a compact body of volume V (m^3), the limit of the thickness integral for

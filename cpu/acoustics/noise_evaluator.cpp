@@ -11,29 +11,47 @@
 namespace rw::acoustics {
 namespace {
 
-// Interpolates p(t) at time tq from the nodes t[k-1..k+2] (cubic Lagrange on the uneven
-// reception times, error O(dt^4)) or t[k..k+1] (linear, O(dt^2)). t, p: pointers such that
-// t[k-1] ... t[k+2] are valid.
-double interpolate(const double* t, const double* p, int k, double tq, Interpolation how) {
-  if (how == Interpolation::linear) {
-    const double w = (tq - t[k]) / (t[k + 1] - t[k]);
-    return p[k] + w * (p[k + 1] - p[k]);
+// Observers handled together by one thread: each element's samples are read from memory once
+// per tile and reused from cache for the tile's observers.
+constexpr int kObserverTile = 8;
+
+// Interpolant of p(t) on one interval [t_k, t_k+1): cubic Lagrange through t[k-1..k+2] on the
+// uneven reception times (error O(dt^4)) or linear through t[k..k+1] (O(dt^2)). The Lagrange
+// denominators are set up once per interval, then each query costs a few products.
+struct IntervalInterpolant {
+  double t0, t1, t2, t3;  // nodes
+  double c0, c1, c2, c3;  // p_i / prod_{m != i} (t_i - t_m)
+  bool linear;
+  double p0, slope;
+
+  IntervalInterpolant(const double* t, const double* p, int k, Interpolation how) {
+    linear = how == Interpolation::linear;
+    if (linear) {
+      t0 = t[k];
+      p0 = p[k];
+      slope = (p[k + 1] - p[k]) / (t[k + 1] - t[k]);
+      t1 = t2 = t3 = c0 = c1 = c2 = c3 = 0.0;
+      return;
+    }
+    t0 = t[k - 1], t1 = t[k], t2 = t[k + 1], t3 = t[k + 2];
+    c0 = p[k - 1] / ((t0 - t1) * (t0 - t2) * (t0 - t3));
+    c1 = p[k] / ((t1 - t0) * (t1 - t2) * (t1 - t3));
+    c2 = p[k + 1] / ((t2 - t0) * (t2 - t1) * (t2 - t3));
+    c3 = p[k + 2] / ((t3 - t0) * (t3 - t1) * (t3 - t2));
+    p0 = slope = 0.0;
   }
-  double sum = 0.0;
-  for (int i = k - 1; i <= k + 2; ++i) {
-    double w = 1.0;
-    for (int m = k - 1; m <= k + 2; ++m)
-      if (m != i) w *= (tq - t[m]) / (t[i] - t[m]);
-    sum += w * p[i];
+  double operator()(double tq) const {
+    if (linear) return p0 + slope * (tq - t0);
+    const double d0 = tq - t0, d1 = tq - t1, d2 = tq - t2, d3 = tq - t3;
+    return c0 * d1 * d2 * d3 + c1 * d0 * d2 * d3 + c2 * d0 * d1 * d3 + c3 * d0 * d1 * d2;
   }
-  return sum;
-}
+};
 
 // One observer's state while the elements are folded in.
 struct ObserverWork {
   Vec3 x0;
   Vec3 v_obs;
-  double c;
+  double c = 0.0;
   // Uniform grid ts + j dtg, j < n (periodic: j taken mod n), or explicit times.
   double ts = 0.0, dtg = 0.0;
   int n = 0;
@@ -42,18 +60,21 @@ struct ObserverWork {
   Interpolation how = Interpolation::cubic;
   // Extended arrays: index i holds source step k = i - 1 (so k = -1 .. n_steps + 1 fit).
   std::vector<double> t_ext, p_ext;
+  std::vector<double>* thickness = nullptr;
+  std::vector<double>* loading = nullptr;
 };
 
-// Delay and relative vector for sample y emitted at tau.
-inline double reception(const ObserverWork& w, double tau, const Vec3& y, Vec3& rvec) {
+// Reception time of sample y emitted at tau; rvec = x(t) - y and r = |rvec| = c (t - tau).
+inline double reception(const ObserverWork& w, double tau, const Vec3& y, Vec3& rvec, double& r) {
   const Vec3 d = w.x0 + tau * w.v_obs - y;
   const double s = emission_delay_s(d, w.v_obs, w.c);
   rvec = d + s * w.v_obs;
+  r = w.c * s;
   return tau + s;
 }
 
 // Folds the element's series (already in w.t_ext / w.p_ext) into out.
-void accumulate(ObserverWork& w, int n_steps, std::vector<double>& out) {
+void accumulate(const ObserverWork& w, int n_steps, std::vector<double>& out) {
   const double* t = w.t_ext.data() + 1;  // t[k], k = -1 .. n_steps + 1
   const double* p = w.p_ext.data() + 1;
   if (w.explicit_t) {
@@ -65,24 +86,26 @@ void accumulate(ObserverWork& w, int n_steps, std::vector<double>& out) {
       if (k < 1 || k > n_steps - 3)
         throw Error("evaluate_noise: observer time " + std::to_string(tq) +
                     " s lies outside the window covered by the source history");
-      out[j] += interpolate(t, p, k, tq, w.how);
+      out[j] += IntervalInterpolant(t, p, k, w.how)(tq);
     }
     return;
   }
   const int k_begin = w.periodic ? 0 : 1;
   const int k_end = w.periodic ? n_steps : n_steps - 2;  // intervals [t_k, t_k+1), k < k_end
+  const double inv_dtg = 1.0 / w.dtg;
   for (int k = k_begin; k < k_end; ++k) {
     // Grid points in [t_k, t_k+1): each point falls in exactly one interval.
-    long j_lo = static_cast<long>(std::ceil((t[k] - w.ts) / w.dtg));
-    long j_hi = static_cast<long>(std::ceil((t[k + 1] - w.ts) / w.dtg)) - 1;
+    long j_lo = static_cast<long>(std::ceil((t[k] - w.ts) * inv_dtg));
+    long j_hi = static_cast<long>(std::ceil((t[k + 1] - w.ts) * inv_dtg)) - 1;
     if (!w.periodic) {
       j_lo = std::max(j_lo, 0L);
       j_hi = std::min(j_hi, static_cast<long>(w.n) - 1);
     }
+    if (j_hi < j_lo) continue;
+    const IntervalInterpolant f(t, p, k, w.how);
     for (long j = j_lo; j <= j_hi; ++j) {
-      const double tq = w.ts + j * w.dtg;
       const long jj = w.periodic ? ((j % w.n) + w.n) % w.n : j;
-      out[jj] += interpolate(t, p, k, tq, w.how);
+      out[jj] += f(w.ts + j * w.dtg);
     }
   }
 }
@@ -95,8 +118,9 @@ void element_series(ObserverWork& w, const EmissionSet& es, const Sample* sample
   for (int k = 0; k < n; ++k) {
     const double tau = es.tau0_s + k * es.dtau_s;
     Vec3 rvec;
-    w.t_ext[k + 1] = reception(w, tau, samples[k].y_m, rvec);
-    w.p_ext[k + 1] = pressure(samples[k], rvec);
+    double r;
+    w.t_ext[k + 1] = reception(w, tau, samples[k].y_m, rvec, r);
+    w.p_ext[k + 1] = pressure(samples[k], rvec, r);
   }
   if (es.periodic) {
     const double period = es.period_s();
@@ -107,6 +131,55 @@ void element_series(ObserverWork& w, const EmissionSet& es, const Sample* sample
     w.t_ext[n + 2] = w.t_ext[2] + period;
     w.p_ext[n + 2] = w.p_ext[2];
   }
+}
+
+// Sets up the observer's time grid and output arrays.
+void prepare(ObserverWork& w, ObserverSignal& sig, const EmissionSet& es,
+             const HubMotion& motion, const ObserverTimeGrid& grid) {
+  const int n = es.n_steps;
+  if (grid.mode == ObserverTimeGrid::Mode::explicit_times) {
+    w.explicit_t = &grid.times_s;
+    sig.t_s = grid.times_s;
+  } else if (grid.mode == ObserverTimeGrid::Mode::periodic) {
+    // Start one hub-distance delay after the first emission (any start would do).
+    const Vec3 hub0 = es.tau0_s * motion.hub_velocity_m_s;
+    Vec3 rvec;
+    double r;
+    w.ts = reception(w, es.tau0_s, hub0, rvec, r);
+    w.n = grid.n_samples;
+    w.dtg = es.period_s() / w.n;
+  } else {
+    // Window every element covers with a full cubic stencil: samples 1 .. n-2.
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    auto cover = [&](const auto& samples) {
+      const std::size_t count = samples.size() / n;
+      for (std::size_t e = 0; e < count; ++e) {
+        Vec3 rv;
+        double r;
+        lo = std::max(lo, reception(w, es.tau0_s + es.dtau_s, samples[e * n + 1].y_m, rv, r));
+        hi = std::min(hi, reception(w, es.tau0_s + (n - 2) * es.dtau_s,
+                                    samples[e * n + n - 2].y_m, rv, r));
+      }
+    };
+    cover(es.thickness);
+    cover(es.compact_thickness);
+    cover(es.loading);
+    if (!(hi > lo)) throw Error("evaluate_noise: the source history covers no common window");
+    w.n = grid.n_samples;
+    w.ts = lo;
+    w.dtg = (hi - lo) / (w.n - 1) * (1.0 - 1e-12);  // keep the last point strictly inside
+  }
+  if (!w.explicit_t) {
+    sig.t_s.resize(w.n);
+    for (int j = 0; j < w.n; ++j) sig.t_s[j] = w.ts + j * w.dtg;
+  }
+  sig.thickness_pa.assign(sig.t_s.size(), 0.0);
+  sig.loading_pa.assign(sig.t_s.size(), 0.0);
+  w.thickness = &sig.thickness_pa;
+  w.loading = &sig.loading_pa;
+  w.t_ext.assign(n + 3, 0.0);
+  w.p_ext.assign(n + 3, 0.0);
 }
 
 }  // namespace
@@ -139,81 +212,52 @@ NoiseResult evaluate_noise(const EmissionSet& es, const ObserverSet& observers,
   result.period_s = result.periodic ? es.period_s() : 0.0;
   const int n_obs = static_cast<int>(observers.positions_m.size());
   result.signals.resize(n_obs);
-  const std::size_t n_thk = es.thickness_elements();
-  const std::size_t n_cpt = es.compact_elements();
-  const std::size_t n_ld = es.loading_elements();
+  const long n_thk = static_cast<long>(es.thickness_elements());
+  const long n_cpt = static_cast<long>(es.compact_elements());
+  const long n_ld = static_cast<long>(es.loading_elements());
+  const int n_tiles = (n_obs + kObserverTile - 1) / kObserverTile;
+
+  auto thickness_p = [c](const ThicknessSample& s, const Vec3& rv, double r) {
+    return f1a_thickness_pa(emission_geometry(rv, r, s.v_m_s, s.a_m_s2, c), s.q_kg_s,
+                            s.q_dot_kg_s2, c);
+  };
+  auto compact_p = [c, rho0](const CompactThicknessSample& s, const Vec3& rv, double) {
+    return compact_thickness_pa(rv, s.v_m_s, s.a_m_s2, s.j_m_s3, s.volume_m3, rho0, c);
+  };
+  auto loading_p = [c](const LoadingSample& s, const Vec3& rv, double r) {
+    return f1a_loading_pa(emission_geometry(rv, r, s.v_m_s, s.a_m_s2, c), s.v_m_s, s.force_n,
+                          s.force_dot_n_s, c);
+  };
 
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int o = 0; o < n_obs; ++o) {
-    ObserverWork w;
-    w.x0 = observers.positions_m[o];
-    w.v_obs = v_obs;
-    w.c = c;
-    w.how = grid.interpolation;
-    w.periodic = es.periodic && grid.mode == ObserverTimeGrid::Mode::periodic;
-    w.t_ext.assign(n + 3, 0.0);
-    w.p_ext.assign(n + 3, 0.0);
-    ObserverSignal& sig = result.signals[o];
-
-    if (grid.mode == ObserverTimeGrid::Mode::explicit_times) {
-      w.explicit_t = &grid.times_s;
-      sig.t_s = grid.times_s;
-    } else if (grid.mode == ObserverTimeGrid::Mode::periodic) {
-      // Start one hub-distance delay after the first emission (any start would do).
-      const Vec3 hub0 = es.tau0_s * motion.hub_velocity_m_s;
-      Vec3 rvec;
-      w.ts = reception(w, es.tau0_s, hub0, rvec);
-      w.n = grid.n_samples;
-      w.dtg = es.period_s() / w.n;
-    } else {
-      // Window every element covers with a full cubic stencil: samples 1 .. n-2.
-      double lo = -std::numeric_limits<double>::infinity();
-      double hi = std::numeric_limits<double>::infinity();
-      auto cover = [&](const auto& samples, std::size_t count) {
-        for (std::size_t e = 0; e < count; ++e) {
-          Vec3 rv;
-          const auto& a = samples[e * n + 1];
-          const auto& b = samples[e * n + n - 2];
-          lo = std::max(lo, reception(w, es.tau0_s + es.dtau_s, a.y_m, rv));
-          hi = std::min(hi, reception(w, es.tau0_s + (n - 2) * es.dtau_s, b.y_m, rv));
-        }
-      };
-      cover(es.thickness, n_thk);
-      cover(es.compact_thickness, n_cpt);
-      cover(es.loading, n_ld);
-      w.n = grid.n_samples;
-      w.ts = lo;
-      w.dtg = (hi - lo) / (w.n - 1) * (1.0 - 1e-12);  // keep the last point strictly inside
+  for (int tile = 0; tile < n_tiles; ++tile) {
+    const int o_begin = tile * kObserverTile;
+    const int o_end = std::min(n_obs, o_begin + kObserverTile);
+    std::vector<ObserverWork> works(o_end - o_begin);
+    for (int o = o_begin; o < o_end; ++o) {
+      ObserverWork& w = works[o - o_begin];
+      w.x0 = observers.positions_m[o];
+      w.v_obs = v_obs;
+      w.c = c;
+      w.how = grid.interpolation;
+      w.periodic = es.periodic && grid.mode == ObserverTimeGrid::Mode::periodic;
+      prepare(w, result.signals[o], es, motion, grid);
     }
-    if (!w.explicit_t) {
-      sig.t_s.resize(w.n);
-      for (int j = 0; j < w.n; ++j) sig.t_s[j] = w.ts + j * w.dtg;
-    }
-    sig.thickness_pa.assign(sig.t_s.size(), 0.0);
-    sig.loading_pa.assign(sig.t_s.size(), 0.0);
-
-    for (std::size_t e = 0; e < n_thk; ++e) {
-      element_series(w, es, &es.thickness[e * n], [&](const ThicknessSample& s, const Vec3& rv) {
-        const EmissionGeometry g = emission_geometry(rv, s.v_m_s, s.a_m_s2, c);
-        return f1a_thickness_pa(g, s.q_kg_s, s.q_dot_kg_s2, c);
-      });
-      accumulate(w, n, sig.thickness_pa);
-    }
-    for (std::size_t e = 0; e < n_cpt; ++e) {
-      element_series(w, es, &es.compact_thickness[e * n],
-                     [&](const CompactThicknessSample& s, const Vec3& rv) {
-                       return compact_thickness_pa(rv, s.v_m_s, s.a_m_s2, s.j_m_s3, s.volume_m3,
-                                                   rho0, c);
-                     });
-      accumulate(w, n, sig.thickness_pa);
-    }
-    for (std::size_t e = 0; e < n_ld; ++e) {
-      element_series(w, es, &es.loading[e * n], [&](const LoadingSample& s, const Vec3& rv) {
-        const EmissionGeometry g = emission_geometry(rv, s.v_m_s, s.a_m_s2, c);
-        return f1a_loading_pa(g, s.v_m_s, s.force_n, s.force_dot_n_s, c);
-      });
-      accumulate(w, n, sig.loading_pa);
-    }
+    for (long e = 0; e < n_thk; ++e)
+      for (ObserverWork& w : works) {
+        element_series(w, es, &es.thickness[e * n], thickness_p);
+        accumulate(w, n, *w.thickness);
+      }
+    for (long e = 0; e < n_cpt; ++e)
+      for (ObserverWork& w : works) {
+        element_series(w, es, &es.compact_thickness[e * n], compact_p);
+        accumulate(w, n, *w.thickness);
+      }
+    for (long e = 0; e < n_ld; ++e)
+      for (ObserverWork& w : works) {
+        element_series(w, es, &es.loading[e * n], loading_p);
+        accumulate(w, n, *w.loading);
+      }
   }
   return result;
 }
