@@ -24,8 +24,8 @@ SourceTimeAxis SourceTimeAxis::span(double tau_begin_s, double tau_end_s, double
 }
 
 EmissionSet compact_line_emission(const CompactLineRotor& rotor, const HubMotion& motion,
-                                  const SourceTimeAxis& axis,
-                                  bool include_thickness, bool include_loading) {
+                                  const SourceTimeAxis& axis, bool include_thickness,
+                                  bool include_loading) {
   if (rotor.blade_count < 1) throw Error("compact_line_emission: blade_count must be >= 1");
   const int n = axis.n_steps;
   EmissionSet es;
@@ -55,8 +55,8 @@ EmissionSet compact_line_emission(const CompactLineRotor& rotor, const HubMotion
         const Vec3 a = (-om * om * st.radius_m) * er;
         const Vec3 j = (-om * om * om * st.radius_m) * et;
         if (include_thickness)
-          es.compact_thickness[base_t + k] = CompactThicknessSample{y, v, a, j,
-                                                                    st.area_m2 * st.span_m};
+          es.compact_thickness[base_t + k] =
+              CompactThicknessSample{y, v, a, j, st.area_m2 * st.span_m};
         force[k] = st.span_m * (st.f_axial_n_m * Vec3{0.0, 0.0, 1.0} + st.f_radial_n_m * er +
                                 (sgn * st.f_tangential_n_m) * et);
         if (include_loading) es.loading[base_l + k] = LoadingSample{y, v, a, force[k], Vec3{}};

@@ -38,8 +38,8 @@ struct CompactLineRotor {
 // Kinematics are exact for rigid rotation plus uniform hub motion; the loading rate is taken by
 // source_time_derivative (second-order central differences), as it is for any recorded history.
 EmissionSet compact_line_emission(const CompactLineRotor& rotor, const HubMotion& motion,
-                                  const SourceTimeAxis& axis,
-                                  bool include_thickness = true, bool include_loading = true);
+                                  const SourceTimeAxis& axis, bool include_thickness = true,
+                                  bool include_loading = true);
 
 // Reads stations from a CSV file with the header
 //   radius_m,span_m,area_m2,f_axial_N_per_m,f_radial_N_per_m,f_tangential_N_per_m

@@ -26,8 +26,8 @@ struct EmissionGeometry {
 };
 
 // r_m = |rvec| when the caller knows it (the delay gives r = c (t - tau)), saving a square root.
-RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, double r_m, const Vec3& v,
-                                         const Vec3& a, double c) {
+RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, double r_m, const Vec3& v, const Vec3& a,
+                                         double c) {
   EmissionGeometry g{};
   const double inv_c = 1.0 / c;
   g.r_m = r_m;
@@ -39,8 +39,7 @@ RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, double r_m, const Vec
   return g;
 }
 
-RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, const Vec3& v, const Vec3& a,
-                                         double c) {
+RW_HD EmissionGeometry emission_geometry(const Vec3& rvec, const Vec3& v, const Vec3& a, double c) {
   return emission_geometry(rvec, norm(rvec), v, a, c);
 }
 
@@ -81,7 +80,8 @@ RW_HD double f1a_loading_pa(const EmissionGeometry& g, const Vec3& v, const Vec3
 // distance g = r (1 - M_r) = r - rvec.v / c and d/dt = (r / g) d/dtau (observer fixed at x):
 //   g_dot  = -rhat.v + (v^2 - rvec.a) / c,
 //   g_ddot = (v^2 - (rhat.v)^2) / r - rhat.a + (3 v.a - rvec.j) / c,
-//   d^2(1/g)/dt^2 = (r / g) [ 3 r g_dot^2 / g^4 - (r_dot g_dot + r g_ddot) / g^3 ], r_dot = -rhat.v.
+//   d^2(1/g)/dt^2 = (r / g) [ 3 r g_dot^2 / g^4 - (r_dot g_dot + r g_ddot) / g^3 ], r_dot =
+//   -rhat.v.
 // Needs the jerk j = da/dtau of the source point.
 RW_HD double compact_thickness_pa(const Vec3& rvec, const Vec3& v, const Vec3& a, const Vec3& j,
                                   double volume_m3, double rho0, double c) {
@@ -94,8 +94,8 @@ RW_HD double compact_thickness_pa(const Vec3& rvec, const Vec3& v, const Vec3& a
   const double g_ddot = (v2 - rv * rv) / r - dot(rhat, a) + (3.0 * dot(v, a) - dot(rvec, j)) / c;
   const double r_dot = -rv;
   const double g2 = g * g;
-  const double d2 = (r / g) * (3.0 * r * g_dot * g_dot / (g2 * g2) -
-                               (r_dot * g_dot + r * g_ddot) / (g2 * g));
+  const double d2 =
+      (r / g) * (3.0 * r * g_dot * g_dot / (g2 * g2) - (r_dot * g_dot + r * g_ddot) / (g2 * g));
   return rho0 * volume_m3 * d2 / (4.0 * pi);
 }
 

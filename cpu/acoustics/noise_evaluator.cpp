@@ -134,8 +134,8 @@ void element_series(ObserverWork& w, const EmissionSet& es, const Sample* sample
 }
 
 // Sets up the observer's time grid and output arrays.
-void prepare(ObserverWork& w, ObserverSignal& sig, const EmissionSet& es,
-             const HubMotion& motion, const ObserverTimeGrid& grid) {
+void prepare(ObserverWork& w, ObserverSignal& sig, const EmissionSet& es, const HubMotion& motion,
+             const ObserverTimeGrid& grid) {
   const int n = es.n_steps;
   if (grid.mode == ObserverTimeGrid::Mode::explicit_times) {
     w.explicit_t = &grid.times_s;
@@ -158,8 +158,8 @@ void prepare(ObserverWork& w, ObserverSignal& sig, const EmissionSet& es,
         Vec3 rv;
         double r;
         lo = std::max(lo, reception(w, es.tau0_s + es.dtau_s, samples[e * n + 1].y_m, rv, r));
-        hi = std::min(hi, reception(w, es.tau0_s + (n - 2) * es.dtau_s,
-                                    samples[e * n + n - 2].y_m, rv, r));
+        hi = std::min(
+            hi, reception(w, es.tau0_s + (n - 2) * es.dtau_s, samples[e * n + n - 2].y_m, rv, r));
       }
     };
     cover(es.thickness);
@@ -218,8 +218,8 @@ NoiseResult evaluate_noise(const EmissionSet& es, const ObserverSet& observers,
   const int n_tiles = (n_obs + kObserverTile - 1) / kObserverTile;
 
   auto thickness_p = [c](const ThicknessSample& s, const Vec3& rv, double r) {
-    return f1a_thickness_pa(emission_geometry(rv, r, s.v_m_s, s.a_m_s2, c), s.q_kg_s,
-                            s.q_dot_kg_s2, c);
+    return f1a_thickness_pa(emission_geometry(rv, r, s.v_m_s, s.a_m_s2, c), s.q_kg_s, s.q_dot_kg_s2,
+                            c);
   };
   auto compact_p = [c, rho0](const CompactThicknessSample& s, const Vec3& rv, double) {
     return compact_thickness_pa(rv, s.v_m_s, s.a_m_s2, s.j_m_s3, s.volume_m3, rho0, c);

@@ -25,7 +25,8 @@ Vec3 vec3(MapReader& r, const std::string& key, std::optional<Vec3> fallback = {
   std::optional<std::vector<double>> fb;
   if (fallback) fb = std::vector<double>{fallback->x, fallback->y, fallback->z};
   const std::vector<double> v = r.numbers(key, unit::m, input::any(), fb);
-  if (v.size() != 3) r.fail(key, "a list of 3 numbers (x, y, z)", std::to_string(v.size()) + " numbers");
+  if (v.size() != 3)
+    r.fail(key, "a list of 3 numbers (x, y, z)", std::to_string(v.size()) + " numbers");
   return Vec3{v[0], v[1], v[2]};
 }
 
@@ -89,8 +90,8 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
   MapReader rot = root.map("rotor");
   const int blades = rot.integer("blades", 1, 64);
   const double speed = rot.number("speed_rpm", unit::rpm, input::positive());
-  const std::string sense = rot.choice("rotation", {"counterclockwise", "clockwise"},
-                                       std::string("counterclockwise"));
+  const std::string sense =
+      rot.choice("rotation", {"counterclockwise", "clockwise"}, std::string("counterclockwise"));
   const double omega = sense == "counterclockwise" ? speed : -speed;
   const double psi0 = rot.number("psi0_deg", unit::deg, input::any(), 0.0);
   rot.finish();
@@ -121,10 +122,10 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
   double radius = 0.0;
   if (type == "compact_line") {
     std::string file = src.text("file");
-    const std::filesystem::path p = std::filesystem::path(file).is_absolute()
-                                        ? std::filesystem::path(file)
-                                        : job_dir / file;
-    if (!std::filesystem::exists(p)) src.fail("file", "an existing compact-line CSV file", "'" + file + "'");
+    const std::filesystem::path p =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : job_dir / file;
+    if (!std::filesystem::exists(p))
+      src.fail("file", "an existing compact-line CSV file", "'" + file + "'");
     CompactLineRotor line;
     line.blade_count = blades;
     line.omega_rad_s = omega;
@@ -145,7 +146,8 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
     b.chord_m = src.number("chord_m", unit::m, input::positive());
     b.thickness_ratio = src.number("thickness_ratio", unit::none, input::in_open_range(0.0, 0.5));
     b.pitch_rad = src.number("pitch_deg", unit::deg, input::in_range(-45.0, 45.0), 0.0);
-    b.pitch_axis_chord = src.number("pitch_axis_chord", unit::chord, input::in_range(0.0, 1.0), 0.25);
+    b.pitch_axis_chord =
+        src.number("pitch_axis_chord", unit::chord, input::in_range(0.0, 1.0), 0.25);
     b.chordwise_panels = src.integer("chordwise_panels", 1, 10000, 10);
     b.spanwise_panels = src.integer("spanwise_panels", 1, 10000, 30);
     src.finish();
@@ -158,10 +160,10 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
   ObserverTimeGrid grid;
   grid.mode = ObserverTimeGrid::Mode::periodic;
   grid.n_samples = outr.integer("observer_samples", 16, 1 << 22, 1024);
-  grid.interpolation = outr.choice("interpolation", {"cubic", "linear"}, std::string("cubic")) ==
-                               "cubic"
-                           ? Interpolation::cubic
-                           : Interpolation::linear;
+  grid.interpolation =
+      outr.choice("interpolation", {"cubic", "linear"}, std::string("cubic")) == "cubic"
+          ? Interpolation::cubic
+          : Interpolation::linear;
   const bool plots = outr.flag("plots", true);
   const std::string python = outr.text("python", std::string("/usr/bin/python3"));
   outr.finish();

@@ -37,24 +37,24 @@ double finite_or(double v, double fallback) { return std::isfinite(v) ? v : fall
 void to_json(nlohmann::json& j, const NoiseSummary& s) {
   // Levels of silent observers are -inf: JSON has no infinity, so they are written as null.
   auto lv = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
-  j = nlohmann::json{{"group", s.group},
-                     {"layout", s.layout},
-                     {"observers", s.observers},
-                     {"blade_count", s.blade_count},
-                     {"bpf_hz", s.bpf_hz},
-                     {"max_oaspl_db", lv(s.max_oaspl_db)},
-                     {"max_oaspl_observer", s.max_oaspl_observer},
-                     {"max_oaspl_position_m",
-                      {s.max_oaspl_position_m.x, s.max_oaspl_position_m.y,
-                       s.max_oaspl_position_m.z}},
-                     {"max_oaspl_dba", lv(s.max_oaspl_dba)},
-                     {"max_lfsl_db", lv(s.max_lfsl_db)},
-                     {"max_lowspl_db", lv(s.max_lowspl_db)},
-                     {"max_bvispl_db", lv(s.max_bvispl_db)},
-                     {"max_thickness_oaspl_db", lv(s.max_thickness_oaspl_db)},
-                     {"max_loading_oaspl_db", lv(s.max_loading_oaspl_db)},
-                     {"max_peak_to_peak_pa", s.max_peak_to_peak_pa},
-                     {"formulation", s.formulation}};
+  j = nlohmann::json{
+      {"group", s.group},
+      {"layout", s.layout},
+      {"observers", s.observers},
+      {"blade_count", s.blade_count},
+      {"bpf_hz", s.bpf_hz},
+      {"max_oaspl_db", lv(s.max_oaspl_db)},
+      {"max_oaspl_observer", s.max_oaspl_observer},
+      {"max_oaspl_position_m",
+       {s.max_oaspl_position_m.x, s.max_oaspl_position_m.y, s.max_oaspl_position_m.z}},
+      {"max_oaspl_dba", lv(s.max_oaspl_dba)},
+      {"max_lfsl_db", lv(s.max_lfsl_db)},
+      {"max_lowspl_db", lv(s.max_lowspl_db)},
+      {"max_bvispl_db", lv(s.max_bvispl_db)},
+      {"max_thickness_oaspl_db", lv(s.max_thickness_oaspl_db)},
+      {"max_loading_oaspl_db", lv(s.max_loading_oaspl_db)},
+      {"max_peak_to_peak_pa", s.max_peak_to_peak_pa},
+      {"formulation", s.formulation}};
 }
 
 std::vector<ObserverLevels> observer_levels(const NoiseResult& result, int blade_count) {
@@ -116,8 +116,8 @@ void write_pressure_histories(const std::string& dir, const ObserverSet& observe
     out << "t_s,thickness_pa,loading_pa,total_pa\n";
     const ObserverSignal& s = result.signals[o];
     for (std::size_t i = 0; i < s.t_s.size(); ++i)
-      out << s.t_s[i] << "," << s.thickness_pa[i] << "," << s.loading_pa[i] << ","
-          << s.total_pa(i) << "\n";
+      out << s.t_s[i] << "," << s.thickness_pa[i] << "," << s.loading_pa[i] << "," << s.total_pa(i)
+          << "\n";
   }
 }
 
@@ -156,11 +156,10 @@ void write_levels(const std::string& dir, const ObserverSet& observers,
     }
     const ObserverLevels& l = levels[o];
     out << o << "," << x.x << "," << x.y << "," << x.z << "," << u << "," << v << ","
-        << finite_or(l.total.oaspl_db, -999.0) << "," << finite_or(l.total.oaspl_dba, -999.0)
-        << "," << finite_or(l.total.lfsl_db, -999.0) << ","
-        << finite_or(l.total.lowspl_db, -999.0) << "," << finite_or(l.total.bvispl_db, -999.0)
-        << "," << finite_or(l.thickness.oaspl_db, -999.0) << ","
-        << finite_or(l.loading.oaspl_db, -999.0) << "," << l.peak_to_peak_pa << "\n";
+        << finite_or(l.total.oaspl_db, -999.0) << "," << finite_or(l.total.oaspl_dba, -999.0) << ","
+        << finite_or(l.total.lfsl_db, -999.0) << "," << finite_or(l.total.lowspl_db, -999.0) << ","
+        << finite_or(l.total.bvispl_db, -999.0) << "," << finite_or(l.thickness.oaspl_db, -999.0)
+        << "," << finite_or(l.loading.oaspl_db, -999.0) << "," << l.peak_to_peak_pa << "\n";
   }
 }
 

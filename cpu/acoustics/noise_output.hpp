@@ -2,10 +2,9 @@
 // Writers of noise results: pressure histories per observer (CSV), spectra (CSV), a levels grid
 // (CSV), headline levels (summary.json), and the plots (PNG, by scripts/plot_noise.py).
 // Every file states that the quadrupole term is not included.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cpu/acoustics/noise_evaluator.hpp"
 #include "cpu/acoustics/observers.hpp"

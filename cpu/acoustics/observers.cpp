@@ -44,12 +44,14 @@ ObserverSet plane_observers(const Vec3& centre_m, const Vec3& u_axis, const Vec3
   for (int i = 0; i < n_u; ++i) s.u_coord.push_back(-half_u_m + 2.0 * half_u_m * i / (n_u - 1));
   for (int j = 0; j < n_v; ++j) s.v_coord.push_back(-half_v_m + 2.0 * half_v_m * j / (n_v - 1));
   for (int j = 0; j < n_v; ++j)
-    for (int i = 0; i < n_u; ++i) s.positions_m.push_back(centre_m + s.u_coord[i] * eu + s.v_coord[j] * ev);
+    for (int i = 0; i < n_u; ++i)
+      s.positions_m.push_back(centre_m + s.u_coord[i] * eu + s.v_coord[j] * ev);
   return s;
 }
 
 ObserverSet sphere_observers(const Vec3& centre_m, double radius_m, int n_polar, int n_azimuth) {
-  if (n_polar < 2 || n_azimuth < 1) throw Error("sphere_observers: need n_polar >= 2, n_azimuth >= 1");
+  if (n_polar < 2 || n_azimuth < 1)
+    throw Error("sphere_observers: need n_polar >= 2, n_azimuth >= 1");
   ObserverSet s;
   s.layout = "sphere";
   s.n_u = n_polar;

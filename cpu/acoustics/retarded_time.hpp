@@ -28,8 +28,8 @@ RW_HD double emission_delay_s(const Vec3& d, const Vec3& v_obs, double c) {
 inline double wind_tunnel_delay_s(const Vec3& r_tunnel, double flow_speed_m_s, double c) {
   const double m = flow_speed_m_s / c;
   const double b2 = 1.0 - m * m;
-  const double rad = std::sqrt(r_tunnel.x * r_tunnel.x +
-                               b2 * (r_tunnel.y * r_tunnel.y + r_tunnel.z * r_tunnel.z));
+  const double rad =
+      std::sqrt(r_tunnel.x * r_tunnel.x + b2 * (r_tunnel.y * r_tunnel.y + r_tunnel.z * r_tunnel.z));
   return (-m * r_tunnel.x + rad) / (b2 * c);
 }
 

@@ -63,10 +63,10 @@ SurfaceSourceHistory rigid_blade_history(
   for (int b = 0; b < r.blade_count; ++b)
     for (int j = 0; j < r.spanwise_panels; ++j)
       for (int i = 0; i < r.chordwise_panels; ++i)
-        h.geometry.push_back(SurfacePanelGeometry{
-            (e[i + 1] - e[i]) * r.chord_m,
-            naca4_half_thickness(e[i], r.thickness_ratio) * r.chord_m,
-            naca4_half_thickness(e[i + 1], r.thickness_ratio) * r.chord_m});
+        h.geometry.push_back(
+            SurfacePanelGeometry{(e[i + 1] - e[i]) * r.chord_m,
+                                 naca4_half_thickness(e[i], r.thickness_ratio) * r.chord_m,
+                                 naca4_half_thickness(e[i + 1], r.thickness_ratio) * r.chord_m});
 
   const double dtau = 2.0 * pi / std::abs(r.omega_rad_s) / n_steps;
   const double cp = std::cos(r.pitch_rad), sp = std::sin(r.pitch_rad);

@@ -1,9 +1,8 @@
 #include "cpu/acoustics/spectrum.hpp"
 
-#include <unsupported/Eigen/FFT>
-
 #include <cmath>
 #include <limits>
+#include <unsupported/Eigen/FFT>
 
 #include "common/error.hpp"
 
@@ -25,8 +24,8 @@ double a_weighting_db(double f_hz) {
   const double f1 = 20.598997, f2 = 107.65265, f3 = 737.86223, f4 = 12194.217;
   const double f2sq = f_hz * f_hz;
   const double num = f4 * f4 * f2sq * f2sq;
-  const double den = (f2sq + f1 * f1) * std::sqrt((f2sq + f2 * f2) * (f2sq + f3 * f3)) *
-                     (f2sq + f4 * f4);
+  const double den =
+      (f2sq + f1 * f1) * std::sqrt((f2sq + f2 * f2) * (f2sq + f3 * f3)) * (f2sq + f4 * f4);
   return 20.0 * std::log10(num / den) + 2.000;
 }
 

@@ -24,19 +24,19 @@ double tone_spl_db(std::complex<double> coefficient);
 double sum_levels_db(const std::vector<double>& levels_db);
 
 struct PeriodicSpectrum {
-  double fundamental_hz = 0.0;        // 1 / period
-  std::vector<double> frequency_hz;   // k / period, k = 0 .. N/2
-  std::vector<double> spl_db;         // per bin (bin 0: the mean, excluded from levels)
+  double fundamental_hz = 0.0;       // 1 / period
+  std::vector<double> frequency_hz;  // k / period, k = 0 .. N/2
+  std::vector<double> spl_db;        // per bin (bin 0: the mean, excluded from levels)
 };
 
 PeriodicSpectrum periodic_spectrum(const std::vector<double>& p_pa, double period_s);
 
 struct NoiseLevels {
-  double oaspl_db = 0.0;    // all bins k >= 1 up to Nyquist
-  double oaspl_dba = 0.0;   // A-weighted
-  double lfsl_db = 0.0;     // BPF harmonics 1-10
-  double lowspl_db = 0.0;   // BPF harmonics 1-5
-  double bvispl_db = 0.0;   // BPF harmonics 6-40
+  double oaspl_db = 0.0;                    // all bins k >= 1 up to Nyquist
+  double oaspl_dba = 0.0;                   // A-weighted
+  double lfsl_db = 0.0;                     // BPF harmonics 1-10
+  double lowspl_db = 0.0;                   // BPF harmonics 1-5
+  double bvispl_db = 0.0;                   // BPF harmonics 6-40
   std::vector<double> bpf_harmonic_spl_db;  // harmonics 1 .. (available up to Nyquist)
 };
 

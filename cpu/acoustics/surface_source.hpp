@@ -22,7 +22,7 @@ namespace rw::acoustics {
 
 // Geometry of a mean-surface panel that does not change with time (blade-fixed section data).
 struct SurfacePanelGeometry {
-  double chord_length_m = 0.0;     // chordwise extent of the panel
+  double chord_length_m = 0.0;          // chordwise extent of the panel
   double half_thickness_front_m = 0.0;  // airfoil half thickness at the panel's front edge
   double half_thickness_back_m = 0.0;   // ... at its back (trailing-side) edge
 };
@@ -33,8 +33,8 @@ struct SurfacePanelState {
   Vec3 normal;     // unit normal of the mean surface, pointing to the "upper" side
   Vec3 chord_dir;  // unit vector from the panel's front edge to its back edge
   double area_m2 = 0.0;
-  Vec3 velocity_m_s;      // of the centroid relative to the hub (rigid + elastic)
-  Vec3 acceleration_m_s2; // used when SurfaceSourceHistory::has_acceleration
+  Vec3 velocity_m_s;       // of the centroid relative to the hub (rigid + elastic)
+  Vec3 acceleration_m_s2;  // used when SurfaceSourceHistory::has_acceleration
   // p_lower - p_upper (Pa): pressure on the -n side minus that on the +n side, so the air pushes
   // the panel along +n with force pressure_jump * area and the panel pushes the fluid with -that.
   double pressure_jump_pa = 0.0;

@@ -43,8 +43,8 @@ struct Hart2Problem {
       const double x = (idx % 10 + 0.5) / 10.0;  // chord fraction of the panel
       return 3000.0 * (1.0 + 0.3 * std::sin(psi)) * std::sqrt((1.0 - x) / x) * chord / 0.121;
     });
-    plane = plane_observers(Vec3{0.0, 0.0, -2.215}, Vec3{1.0, 0.0, 0.0}, Vec3{0.0, 1.0, 0.0},
-                            4.0, 3.0, 17, 13);
+    plane = plane_observers(Vec3{0.0, 0.0, -2.215}, Vec3{1.0, 0.0, 0.0}, Vec3{0.0, 1.0, 0.0}, 4.0,
+                            3.0, 17, 13);
     grid.n_samples = 512;
   }
 };
@@ -80,8 +80,8 @@ void BM_Hart2PlaneNoiseOnly(benchmark::State& state) {
     const NoiseResult res = evaluate_noise(es, p.plane, p.medium, p.motion, p.grid);
     benchmark::DoNotOptimize(res.signals.back().loading_pa.back());
   }
-  const double work = static_cast<double>(es.thickness_elements() + es.loading_elements()) *
-                      360.0 * p.plane.positions_m.size();
+  const double work = static_cast<double>(es.thickness_elements() + es.loading_elements()) * 360.0 *
+                      p.plane.positions_m.size();
   state.counters["element_samples_per_s"] =
       benchmark::Counter(work, benchmark::Counter::kIsIterationInvariantRate);
 }

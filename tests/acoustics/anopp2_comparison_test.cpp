@@ -33,16 +33,16 @@ const std::vector<double> kROverR = {
     0.092904, 0.11751, 0.15631, 0.20097, 0.24792, 0.29563, 0.34336, 0.39068, 0.43727, 0.48291,
     0.52741,  0.57060, 0.61234, 0.65249, 0.69092, 0.72752, 0.76218, 0.79479, 0.82527, 0.85352,
     0.87947,  0.90303, 0.92415, 0.94275, 0.95880, 0.97224, 0.98304, 0.99117, 0.99660, 0.99932};
-const std::vector<double> kCOverR = {
-    0.35044,  0.28260,  0.22105,  0.17787,  0.14760,  0.12567,  0.10927,  0.096661,
-    0.086742, 0.078783, 0.072287, 0.066906, 0.062387, 0.058541, 0.055217, 0.052290,
-    0.049645, 0.047176, 0.044772, 0.042326, 0.039732, 0.036898, 0.033752, 0.030255,
-    0.026401, 0.022217, 0.017765, 0.013147, 0.0085683, 0.0047397};
+const std::vector<double> kCOverR = {0.35044,  0.28260,  0.22105,  0.17787,  0.14760,   0.12567,
+                                     0.10927,  0.096661, 0.086742, 0.078783, 0.072287,  0.066906,
+                                     0.062387, 0.058541, 0.055217, 0.052290, 0.049645,  0.047176,
+                                     0.044772, 0.042326, 0.039732, 0.036898, 0.033752,  0.030255,
+                                     0.026401, 0.022217, 0.017765, 0.013147, 0.0085683, 0.0047397};
 
 struct Case {
-  int irpm;               // 1 .. 11: 200 .. 2200 rpm
-  bool fixed_observer;    // true: observer fixed while the hub moves; false: moves with the hub
-  bool below;             // true: theta = -45 deg
+  int irpm;             // 1 .. 11: 200 .. 2200 rpm
+  bool fixed_observer;  // true: observer fixed while the hub moves; false: moves with the hub
+  bool below;           // true: theta = -45 deg
 };
 
 std::string case_name(const testing::TestParamInfo<Case>& info) {
@@ -59,9 +59,8 @@ TEST_P(Anopp2Comparison, ThicknessAndLoadingWithinOnePercentOfPeakToPeak) {
   const Case cs = GetParam();
   char num[8];
   std::snprintf(num, sizeof num, "%02d", cs.irpm);
-  const auto loads =
-      test::read_csv_table(test::source_path("cases/reference/anopp2/ccblade_omega" +
-                                             std::string(num) + "_loads.csv"));
+  const auto loads = test::read_csv_table(
+      test::source_path("cases/reference/anopp2/ccblade_omega" + std::string(num) + "_loads.csv"));
   const std::string ref_name = std::string("cases/reference/anopp2/anopp2_") +
                                (cs.fixed_observer ? "" : "const_vel_") + "omega" + num +
                                (cs.below ? "_theta-45" : "") + ".csv";
@@ -79,15 +78,13 @@ TEST_P(Anopp2Comparison, ThicknessAndLoadingWithinOnePercentOfPeakToPeak) {
   for (std::size_t i = 0; i < radii.size(); ++i) {
     const double chord = kCOverR[i] * kRtip;
     // Load on the fluid = (-Np axial, +Tp along the rotation).
-    rotor.stations.push_back(CompactLineStation{radii[i], spans[i],
-                                                kAreaOverChord2 * chord * chord,
+    rotor.stations.push_back(CompactLineStation{radii[i], spans[i], kAreaOverChord2 * chord * chord,
                                                 -loads[i][0], 0.0, loads[i][1]});
   }
   const Medium medium{kRho, kC0};
   const HubMotion motion = flight_frame(Vec3{0.0, 0.0, 5.0}, !cs.fixed_observer);
   const double theta = cs.below ? -45.0 * deg : 0.0;
-  const ObserverSet obs =
-      point_observers({30.48 * Vec3{std::cos(theta), 0.0, std::sin(theta)}});
+  const ObserverSet obs = point_observers({30.48 * Vec3{std::cos(theta), 0.0, std::sin(theta)}});
 
   std::vector<double> t_ref, pt_ref, pl_ref;
   for (const auto& row : ref) {
@@ -111,8 +108,8 @@ TEST_P(Anopp2Comparison, ThicknessAndLoadingWithinOnePercentOfPeakToPeak) {
     FILE* f = std::fopen(table, "w");
     std::fprintf(f, "t_s,thickness_pa,thickness_anopp2_pa,loading_pa,loading_anopp2_pa\n");
     for (std::size_t i = 0; i < t_ref.size(); ++i)
-      std::fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g\n", t_ref[i], sig.thickness_pa[i],
-                   pt_ref[i], sig.loading_pa[i], pl_ref[i]);
+      std::fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g\n", t_ref[i], sig.thickness_pa[i], pt_ref[i],
+                   sig.loading_pa[i], pl_ref[i]);
     std::fclose(f);
   }
 

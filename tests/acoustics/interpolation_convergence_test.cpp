@@ -49,9 +49,8 @@ double max_error(Interpolation how, int n_steps) {
   rotor.omega_rad_s = omega;
   rotor.stations.push_back(CompactLineStation{kA, 1.0, kV, 0.0, 0.0, 0.0});
   const HubMotion still = flight_frame(Vec3{}, true);
-  const EmissionSet es = compact_line_emission(rotor, still,
-                                               SourceTimeAxis::one_revolution(omega, n_steps),
-                                               true, false);
+  const EmissionSet es = compact_line_emission(
+      rotor, still, SourceTimeAxis::one_revolution(omega, n_steps), true, false);
   ObserverTimeGrid grid;
   grid.n_samples = 3001;  // many points, unrelated to the source steps: a smooth norm
   grid.interpolation = how;

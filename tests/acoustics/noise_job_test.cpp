@@ -1,17 +1,17 @@
 // The noise job (`rotorwake noise JOB.yaml --out DIR`): the UH-1H hover thickness case runs end to
 // end and writes what users read; its numbers equal a direct library evaluation; bad input names
 // file, line and key.
+#include "cpu/acoustics/noise_job.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "common/error.hpp"
 #include "cpu/acoustics/compact_line_source.hpp"
-#include "cpu/acoustics/noise_job.hpp"
 #include "cpu/acoustics/rigid_blade_surface.hpp"
 #include "tests/acoustics/csv_table.hpp"
 
@@ -77,20 +77,20 @@ TEST(NoiseJob, Uh1hHoverThicknessWritesHistoriesLevelsAndPlots) {
   std::ifstream js(out + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["groups"].size(), 2u);
-  EXPECT_NE(j["formulation"].get<std::string>().find("quadrupole not included"),
-            std::string::npos);
+  EXPECT_NE(j["formulation"].get<std::string>().find("quadrupole not included"), std::string::npos);
   EXPECT_NEAR(j["groups"][0]["bpf_hz"].get<double>(), 2.0 * 2736.6 / 60.0, 1e-9);
 }
 
 TEST(NoiseJob, MisspelledKeyIsRejectedWithFileLineAndKey) {
   const std::string d = scratch("bad_key");
-  const std::string job = write_file(d, "job.yaml",
-                                     "medium: {density_kg_m3: 1.2}\n"
-                                     "rotor:\n  blades: 2\n  speed_rmp: 100\n"
-                                     "source: {type: rigid_blade, radius_m: 1, chord_m: 0.1, "
-                                     "thickness_ratio: 0.1}\n"
-                                     "frame: {type: flight}\n"
-                                     "observers: [{name: a, type: point, positions_m: [3, 0, 0]}]\n");
+  const std::string job =
+      write_file(d, "job.yaml",
+                 "medium: {density_kg_m3: 1.2}\n"
+                 "rotor:\n  blades: 2\n  speed_rmp: 100\n"
+                 "source: {type: rigid_blade, radius_m: 1, chord_m: 0.1, "
+                 "thickness_ratio: 0.1}\n"
+                 "frame: {type: flight}\n"
+                 "observers: [{name: a, type: point, positions_m: [3, 0, 0]}]\n");
   try {
     run_noise_job(job, d + "/out");
     FAIL() << "no InputError";
@@ -111,8 +111,8 @@ TEST(NoiseJob, BadObserverTripleAndCompactFileAreRejected) {
       "rotor: {blades: 2, speed_rpm: 1000}\n"
       "source: {type: compact_line, file: loads.csv}\n"
       "frame: {type: flight}\n";
-  const std::string job1 =
-      write_file(d, "job1.yaml", base + "observers:\n  - {name: a, type: point, positions_m: [3, 0]}\n");
+  const std::string job1 = write_file(
+      d, "job1.yaml", base + "observers:\n  - {name: a, type: point, positions_m: [3, 0]}\n");
   try {
     run_noise_job(job1, d + "/out1");
     FAIL() << "no InputError";

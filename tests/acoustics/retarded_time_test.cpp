@@ -1,11 +1,12 @@
 // Exact emission delay for a uniformly moving observer and the wind-tunnel closed form.
+#include "cpu/acoustics/retarded_time.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "cpu/acoustics/medium.hpp"
-#include "cpu/acoustics/retarded_time.hpp"
 
 namespace rw::acoustics {
 namespace {

@@ -25,8 +25,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <complex>
+#include <cstdio>
 
 #include "common/units.hpp"
 #include "cpu/acoustics/compact_line_source.hpp"
@@ -81,12 +81,11 @@ std::vector<double> predicted_harmonics(const Source& s, const Vec3& x, int n_ma
   rotor.blade_count = 1;
   rotor.omega_rad_s = s.omega;
   // One station of span 1 m: volume = area, force = load per unit span.
-  rotor.stations.push_back(CompactLineStation{kA, 1.0, s.force ? 0.0 : kVolume,
-                                              s.force ? kFz : 0.0, 0.0, s.force ? kFt : 0.0});
+  rotor.stations.push_back(CompactLineStation{kA, 1.0, s.force ? 0.0 : kVolume, s.force ? kFz : 0.0,
+                                              0.0, s.force ? kFt : 0.0});
   const HubMotion still = flight_frame(Vec3{}, true);
-  const EmissionSet es = compact_line_emission(rotor, still,
-                                               SourceTimeAxis::one_revolution(s.omega, 2048),
-                                               !s.force, s.force);
+  const EmissionSet es = compact_line_emission(
+      rotor, still, SourceTimeAxis::one_revolution(s.omega, 2048), !s.force, s.force);
   ObserverTimeGrid grid;
   grid.n_samples = 1024;
   const NoiseResult res = evaluate_noise(es, point_observers({x}), Medium{kRho, kC}, still, grid);
@@ -102,7 +101,7 @@ double db(double ratio) { return 20.0 * std::log10(ratio); }
 
 struct PointCase {
   const char* name;
-  double mach;      // rotational Mach number of the source
+  double mach;  // rotational Mach number of the source
   bool force;
   Vec3 observer;
 };
@@ -146,10 +145,9 @@ TEST(RotatingPointSourceFarField, MonopoleAndGutinForceWithinTenthDb) {
       for (int n = 1; n <= 6; ++n) {
         const double z = n * mach * std::sin(theta);
         const double jn = std::abs(std::cyl_bessel_j(static_cast<double>(n), z));
-        const double ref =
-            force ? n * s.omega * jn * std::abs(kFz * std::cos(theta) + kFt / mach) /
-                        (4.0 * pi * kC * r0)
-                  : std::pow(n * s.omega, 2) * kRho * kVolume * jn / (4.0 * pi * r0);
+        const double ref = force ? n * s.omega * jn * std::abs(kFz * std::cos(theta) + kFt / mach) /
+                                       (4.0 * pi * kC * r0)
+                                 : std::pow(n * s.omega, 2) * kRho * kVolume * jn / (4.0 * pi * r0);
         if (jn < 1e-3) continue;
         EXPECT_LT(std::abs(db(got[n - 1] / ref)), 0.1)
             << (force ? "force" : "monopole") << " theta " << theta / deg << " n " << n;

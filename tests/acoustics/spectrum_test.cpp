@@ -1,10 +1,11 @@
 // Spectra and levels: A-weighting against the IEC 61672-1 table, tone levels, band sums.
+#include "cpu/acoustics/spectrum.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "common/units.hpp"
-#include "cpu/acoustics/spectrum.hpp"
 
 namespace rw::acoustics {
 namespace {

@@ -39,9 +39,9 @@ double loading_difference(double chord) {
   const ObserverSet obs = point_observers({Vec3{2.0, 0.5, -1.5}});
   ObserverTimeGrid grid;
   grid.n_samples = 512;
-  const EmissionSet surf = surface_emission(
-      rigid_blade_history(r, steps, [dp](int, int, double) { return dp; }), medium, still, false,
-      true);
+  const EmissionSet surf =
+      surface_emission(rigid_blade_history(r, steps, [dp](int, int, double) { return dp; }), medium,
+                       still, false, true);
   CompactLineRotor line;
   line.blade_count = 2;
   line.omega_rad_s = r.omega_rad_s;
@@ -96,8 +96,8 @@ TEST(PeriodicExtension, OneRevolutionEqualsAperiodicHistory) {
     ObserverTimeGrid ex;
     ex.mode = ObserverTimeGrid::Mode::explicit_times;
     ex.times_s = per.signals[o].t_s;
-    const NoiseResult ap = evaluate_noise(many, point_observers({obs.positions_m[o]}), medium,
-                                          tunnel, ex);
+    const NoiseResult ap =
+        evaluate_noise(many, point_observers({obs.positions_m[o]}), medium, tunnel, ex);
     double peak = 0.0, err = 0.0;
     for (std::size_t j = 0; j < ex.times_s.size(); ++j) {
       peak = std::max(peak, std::abs(per.signals[o].total_pa(j)));
