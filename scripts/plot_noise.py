@@ -5,8 +5,8 @@ Usage: /usr/bin/python3 scripts/plot_noise.py DIR
 
 Reads DIR/observers.json, DIR/levels.csv, DIR/histories/obsNNNN.csv (and DIR/spectra.csv) and
 writes PNG files into DIR:
-  plane:  levels_oaspl.png, levels_lfsl.png, levels_bvispl.png (contour maps over x-y with the
-          rotor disc outline);
+  plane:  levels_oaspl.png, levels_lfsl.png, levels_bvispl.png (contour maps over the plane's
+          axes with the rotor disc outline);
   line:   line_signals.png (time signals of the array, stacked, as PSU-WOPWOP users plot them);
   points, sphere: histories.png (thickness, loading and total pressure) and spectrum.png.
 Thickness and loading are Farassat 1A terms; the quadrupole term is not included.
@@ -37,7 +37,9 @@ def history(d, i):
 
 def plot_plane(d, layout, levels):
     radius = layout.get("rotor_radius_m", 0.0)
-    x, y = levels["x_m"], levels["y_m"]
+    # Plane coordinates along its two axes; the disc outline is centred on the hub's projection.
+    x, y = levels["u"], levels["v"]
+    hub_u, hub_v = layout.get("hub_u_m", 0.0), layout.get("hub_v_m", 0.0)
     for key, title in (("oaspl_db", "OASPL"), ("lfsl_db", "LFSL (BPF harmonics 1-10)"),
                        ("bvispl_db", "BVISPL (BPF harmonics 6-40)")):
         z = levels[key]
@@ -49,11 +51,12 @@ def plot_plane(d, layout, levels):
         ax.plot(x, y, "k.", ms=2)
         if radius > 0:
             t = np.linspace(0, 2 * np.pi, 200)
-            ax.plot(radius * np.cos(t), radius * np.sin(t), "w-", lw=1.5, label="rotor disc")
+            ax.plot(hub_u + radius * np.cos(t), hub_v + radius * np.sin(t), "w-", lw=1.5,
+                    label="rotor disc")
             ax.legend(loc="upper right")
         ax.set_aspect("equal")
-        ax.set_xlabel("x, m")
-        ax.set_ylabel("y, m")
+        ax.set_xlabel("u (plane axis 1), m")
+        ax.set_ylabel("v (plane axis 2), m")
         ax.set_title(title + " (quadrupole not included)")
         fig.tight_layout()
         fig.savefig(os.path.join(d, "levels_%s.png" % key.replace("_db", "")), dpi=120)

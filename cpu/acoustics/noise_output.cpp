@@ -169,6 +169,11 @@ void write_layout(const std::string& dir, const ObserverSet& observers, double r
                    {"n_v", observers.n_v},
                    {"rotor_radius_m", rotor_radius_m},
                    {"quadrupole", "not included"}};
+  if (observers.layout == "plane") {
+    // The hub's projection onto the plane, in plane coordinates (centre of the disc outline).
+    j["hub_u_m"] = -dot(observers.origin_m, observers.u_axis);
+    j["hub_v_m"] = -dot(observers.origin_m, observers.v_axis);
+  }
   std::ofstream out = open_out(dir + "/observers.json");
   out << j.dump(2) << "\n";
 }

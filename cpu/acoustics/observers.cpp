@@ -39,6 +39,9 @@ ObserverSet plane_observers(const Vec3& centre_m, const Vec3& u_axis, const Vec3
   ev = ev / norm(ev);
   ObserverSet s;
   s.layout = "plane";
+  s.origin_m = centre_m;
+  s.u_axis = eu;
+  s.v_axis = ev;
   s.n_u = n_u;
   s.n_v = n_v;
   for (int i = 0; i < n_u; ++i) s.u_coord.push_back(-half_u_m + 2.0 * half_u_m * i / (n_u - 1));

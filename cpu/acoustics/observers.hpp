@@ -18,6 +18,8 @@ struct ObserverSet {
   // Plane: coordinates along the two axes (m); line: distance along it (m);
   // sphere: polar and azimuth angles (rad).
   std::vector<double> u_coord, v_coord;
+  // Plane: its centre and unit axes (hub axes), so maps can draw the rotor disc in (u, v).
+  Vec3 origin_m, u_axis, v_axis;
 };
 
 ObserverSet point_observers(const std::vector<Vec3>& points_m);
