@@ -126,11 +126,10 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
         std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : job_dir / file;
     if (!std::filesystem::exists(p))
       src.fail("file", "an existing compact-line CSV file", "'" + file + "'");
-    CompactLineRotor line;
+    CompactLineRotor line = read_compact_line_file(p.string());
     line.blade_count = blades;
     line.omega_rad_s = omega;
     line.psi0_rad = psi0;
-    line.stations = read_compact_line_csv(p.string());
     for (const auto& s : line.stations) radius = std::max(radius, s.radius_m + 0.5 * s.span_m);
     src.finish();
     es = compact_line_emission(line, motion, SourceTimeAxis::one_revolution(omega, steps));

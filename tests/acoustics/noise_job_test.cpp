@@ -132,6 +132,32 @@ TEST(NoiseJob, BadObserverTripleAndCompactFileAreRejected) {
   }
 }
 
+// Azimuth-resolved compact-line files: blocks of stations per azimuth; a non-uniform azimuth is
+// rejected naming its line. Table values are reproduced at the table azimuths (interpolation
+// through the nodes: exact up to round-off).
+TEST(NoiseJob, AzimuthResolvedCompactLineFile) {
+  const std::string d = scratch("azimuth_file");
+  std::string text =
+      "psi_deg,radius_m,span_m,area_m2,f_axial_N_per_m,f_radial_N_per_m,f_tangential_N_per_m\n";
+  for (int m = 0; m < 8; ++m)
+    for (int i = 0; i < 2; ++i)
+      text += std::to_string(45 * m) + "," + std::to_string(0.5 + 0.2 * i) + ",0.2,1e-4," +
+              std::to_string(-100.0 - 10.0 * m) + ",0," + std::to_string(5.0 + i) + "\n";
+  const CompactLineRotor r = read_compact_line_file(write_file(d, "az.csv", text));
+  ASSERT_EQ(r.stations.size(), 2u);
+  ASSERT_EQ(r.loads_by_azimuth.size(), 8u);
+  EXPECT_NEAR(section_load(r, 1, 3.0 * 0.25 * 3.14159265358979323846).f_axial_n_m, -130.0, 1e-9);
+  EXPECT_NEAR(section_load(r, 1, 0.0).f_tangential_n_m, 6.0, 1e-12);
+  std::string bad = text;
+  bad.replace(bad.find("\n90,"), 4, "\n91,");
+  try {
+    read_compact_line_file(write_file(d, "bad.csv", bad));
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:6"), std::string::npos) << e.what();
+  }
+}
+
 TEST(NoiseJob, GroundFixedObserversOfMovingHubAreRejected) {
   const std::string d = scratch("aperiodic");
   const std::string job = write_file(

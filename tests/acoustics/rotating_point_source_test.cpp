@@ -48,7 +48,13 @@ using cd = std::complex<double>;
 struct Source {
   double omega;
   bool force;
+  bool varying =
+      false;  // force modulated with azimuth: F(psi) = F (1 + 0.4 sin psi + 0.15 cos 3 psi)
 };
+
+double modulation(const Source& s, double psi) {
+  return s.varying ? 1.0 + 0.4 * std::sin(psi) + 0.15 * std::cos(3.0 * psi) : 1.0;
+}
 
 // Exact harmonic n by one integral (trapezoidal rule).
 cd reference_harmonic(const Source& s, const Vec3& x, int n) {
@@ -65,7 +71,7 @@ cd reference_harmonic(const Source& s, const Vec3& x, int n) {
     if (!s.force) {
       sum += e / r;
     } else {
-      const Vec3 F{-kFt * std::sin(ph), kFt * std::cos(ph), kFz};
+      const Vec3 F = modulation(s, ph) * Vec3{-kFt * std::sin(ph), kFt * std::cos(ph), kFz};
       const double fr = dot(F, rv) / r;
       sum += (cd(0.0, n * s.omega * fr / (kC * r)) + fr / (r * r)) * e;
     }
@@ -83,6 +89,13 @@ std::vector<double> predicted_harmonics(const Source& s, const Vec3& x, int n_ma
   // One station of span 1 m: volume = area, force = load per unit span.
   rotor.stations.push_back(CompactLineStation{kA, 1.0, s.force ? 0.0 : kVolume, s.force ? kFz : 0.0,
                                               0.0, s.force ? kFt : 0.0});
+  if (s.varying) {
+    // Azimuth-resolved table, 72 azimuths (5 deg): 4-point interpolation error ~ 1e-5.
+    for (int m = 0; m < 72; ++m) {
+      const double g = modulation(s, 2.0 * pi * m / 72.0);
+      rotor.loads_by_azimuth.push_back({SectionLoad{g * kFz, 0.0, g * kFt}});
+    }
+  }
   const HubMotion still = flight_frame(Vec3{}, true);
   const EmissionSet es = compact_line_emission(
       rotor, still, SourceTimeAxis::one_revolution(s.omega, 2048), !s.force, s.force);
@@ -131,6 +144,21 @@ INSTANTIATE_TEST_SUITE_P(
                     PointCase{"force_inplane_2a", 0.6, true, Vec3{2.0, 0.0, 0.0}},
                     PointCase{"force_below_M08", 0.8, true, Vec3{0.9, -0.7, -1.3}}),
     [](const testing::TestParamInfo<PointCase>& i) { return std::string(i.param.name); });
+
+// A force whose magnitude varies with azimuth (forward-flight-like loads from an azimuth-resolved
+// compact-line table): the one-integral reference holds for any F(tau), so the same 0.1 dB.
+TEST(RotatingPointSourceVaryingLoad, AzimuthResolvedForceMatchesOneIntegralPerHarmonic) {
+  for (const Vec3& x : {Vec3{2.0, 0.0, 0.0}, Vec3{0.9, -0.7, -1.3}}) {
+    Source s{0.7 * kC / kA, true, true};
+    const std::vector<double> got = predicted_harmonics(s, x, 8);
+    const double p1 = std::abs(reference_harmonic(s, x, 1));
+    for (int n = 1; n <= 8; ++n) {
+      const double ref = std::abs(reference_harmonic(s, x, n));
+      if (ref < 1e-4 * p1) continue;
+      EXPECT_LT(std::abs(db(got[n - 1] / ref)), 0.1) << "harmonic " << n;
+    }
+  }
+}
 
 // Far field: our prediction against the Bessel-function forms.
 TEST(RotatingPointSourceFarField, MonopoleAndGutinForceWithinTenthDb) {
