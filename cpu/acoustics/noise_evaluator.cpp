@@ -122,6 +122,12 @@ void element_series(ObserverWork& w, const EmissionSet& es, const Sample* sample
     w.t_ext[k + 1] = reception(w, tau, samples[k].y_m, rvec, r);
     w.p_ext[k + 1] = pressure(samples[k], rvec, r);
   }
+  // Formulation 1A is singular where M_r reaches 1; reception times then stop increasing.
+  for (int k = 1; k < n; ++k)
+    if (!(w.t_ext[k + 1] > w.t_ext[k]))
+      throw Error(
+          "evaluate_noise: a source moves at or above the speed of sound towards an observer "
+          "(M_r >= 1): Formulation 1A does not apply");
   if (es.periodic) {
     const double period = es.period_s();
     w.t_ext[0] = w.t_ext[n] - period;

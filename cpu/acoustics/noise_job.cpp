@@ -11,10 +11,6 @@
 #include "cpu/acoustics/compact_line_source.hpp"
 #include "cpu/acoustics/rigid_blade_surface.hpp"
 
-#ifndef RW_ACOUSTICS_PLOT_SCRIPT
-#define RW_ACOUSTICS_PLOT_SCRIPT "scripts/plot_noise.py"
-#endif
-
 namespace rw::acoustics {
 namespace {
 
@@ -179,16 +175,9 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
   }
   std::vector<NoiseSummary> summaries;
   for (const Group& g : groups) {
-    const std::string dir = out_dir + "/" + g.name;
-    std::filesystem::create_directories(dir);
     const NoiseResult res = evaluate_noise(es, g.set, medium, motion, grid);
-    const std::vector<ObserverLevels> lv = observer_levels(res, blades);
-    write_pressure_histories(dir, g.set, res);
-    write_spectra(dir, res);
-    write_levels(dir, g.set, lv);
-    write_layout(dir, g.set, radius);
-    summaries.push_back(summarize(g.name, g.set, res, lv, blades));
-    if (plots) plot_noise(dir, python, RW_ACOUSTICS_PLOT_SCRIPT);
+    summaries.push_back(write_noise_group(out_dir + "/" + g.name, g.name, g.set, res, blades,
+                                          radius, plots, python));
   }
   write_summary(out_dir, summaries);
   return summaries;

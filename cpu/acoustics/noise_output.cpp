@@ -11,6 +11,10 @@
 
 #include "common/error.hpp"
 
+#ifndef RW_ACOUSTICS_PLOT_SCRIPT
+#define RW_ACOUSTICS_PLOT_SCRIPT "scripts/plot_noise.py"
+#endif
+
 namespace rw::acoustics {
 namespace {
 
@@ -183,6 +187,20 @@ void write_summary(const std::string& dir, const std::vector<NoiseSummary>& grou
                    {"groups", groups}};
   std::ofstream out = open_out(dir + "/summary.json");
   out << j.dump(2) << "\n";
+}
+
+NoiseSummary write_noise_group(const std::string& dir, const std::string& group,
+                               const ObserverSet& observers, const NoiseResult& result,
+                               int blade_count, double rotor_radius_m, bool plot,
+                               const std::string& python) {
+  std::filesystem::create_directories(dir);
+  const std::vector<ObserverLevels> lv = observer_levels(result, blade_count);
+  write_pressure_histories(dir, observers, result);
+  write_spectra(dir, result);
+  write_levels(dir, observers, lv);
+  write_layout(dir, observers, rotor_radius_m);
+  if (plot) plot_noise(dir, python, RW_ACOUSTICS_PLOT_SCRIPT);
+  return summarize(group, observers, result, lv, blade_count);
 }
 
 bool plot_noise(const std::string& dir, const std::string& python, const std::string& script) {

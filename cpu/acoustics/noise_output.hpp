@@ -59,6 +59,15 @@ void write_layout(const std::string& dir, const ObserverSet& observers, double r
 // dir/summary.json with one entry per group.
 void write_summary(const std::string& dir, const std::vector<NoiseSummary>& groups);
 
+// Everything for one observer group of a periodic result, into dir (created): histories,
+// spectra, levels, layout and, when plot is set, the PNG maps/signals. rotor_radius_m draws the
+// disc outline. Returns the group's headline levels (collect them for write_summary). This is
+// what a coupled run calls after folding its surface source history into a NoiseResult.
+NoiseSummary write_noise_group(const std::string& dir, const std::string& group,
+                               const ObserverSet& observers, const NoiseResult& result,
+                               int blade_count, double rotor_radius_m, bool plot,
+                               const std::string& python = "/usr/bin/python3");
+
 // Runs plot_script (Python with matplotlib) on dir; returns false (and says why on stderr) when
 // no plot could be made, so that a missing plotting stack never loses the numbers.
 bool plot_noise(const std::string& dir, const std::string& python, const std::string& script);

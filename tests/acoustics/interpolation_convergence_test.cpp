@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/error.hpp"
 #include "common/units.hpp"
 #include "cpu/acoustics/compact_line_source.hpp"
 #include "cpu/acoustics/f1a_kernels.hpp"
@@ -101,6 +102,27 @@ TEST(SourceTimeDerivative, CentralAndOneSidedDifferencesAreSecondOrder) {
     const double order = std::log2(err(64, periodic) / err(128, periodic));
     EXPECT_NEAR(order, 2.0, 0.15) << (periodic ? "periodic" : "aperiodic");
   }
+}
+
+}  // namespace
+}  // namespace rw::acoustics
+
+namespace rw::acoustics {
+namespace {
+
+// A tip moving supersonically towards an in-plane observer (M_r reaches 1): Formulation 1A is
+// singular there and the evaluator must refuse rather than return garbage.
+TEST(ObserverTimeInterpolation, SupersonicApproachIsRefused) {
+  CompactLineRotor rotor;
+  rotor.blade_count = 1;
+  rotor.omega_rad_s = 1.1 * kC / kA;
+  rotor.stations.push_back(CompactLineStation{kA, 0.1, kV, 0.0, 0.0, 0.0});
+  const HubMotion still = flight_frame(Vec3{}, true);
+  const EmissionSet es = compact_line_emission(
+      rotor, still, SourceTimeAxis::one_revolution(rotor.omega_rad_s, 360), true, false);
+  EXPECT_THROW(evaluate_noise(es, point_observers({Vec3{3.0, 0.0, 0.0}}), Medium{kRho, kC}, still,
+                              ObserverTimeGrid{}),
+               Error);
 }
 
 }  // namespace
