@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 
 #include "common/error.hpp"
@@ -235,36 +236,44 @@ NoiseResult evaluate_noise(const EmissionSet& es, const ObserverSet& observers,
                           s.force_dot_n_s, c);
   };
 
+  // Exceptions may not leave an OpenMP region: the first one is kept and rethrown after it.
+  std::exception_ptr failure;
 #pragma omp parallel for schedule(dynamic, 1)
   for (int tile = 0; tile < n_tiles; ++tile) {
-    const int o_begin = tile * kObserverTile;
-    const int o_end = std::min(n_obs, o_begin + kObserverTile);
-    std::vector<ObserverWork> works(o_end - o_begin);
-    for (int o = o_begin; o < o_end; ++o) {
-      ObserverWork& w = works[o - o_begin];
-      w.x0 = observers.positions_m[o];
-      w.v_obs = v_obs;
-      w.c = c;
-      w.how = grid.interpolation;
-      w.periodic = es.periodic && grid.mode == ObserverTimeGrid::Mode::periodic;
-      prepare(w, result.signals[o], es, motion, grid);
+    try {
+      const int o_begin = tile * kObserverTile;
+      const int o_end = std::min(n_obs, o_begin + kObserverTile);
+      std::vector<ObserverWork> works(o_end - o_begin);
+      for (int o = o_begin; o < o_end; ++o) {
+        ObserverWork& w = works[o - o_begin];
+        w.x0 = observers.positions_m[o];
+        w.v_obs = v_obs;
+        w.c = c;
+        w.how = grid.interpolation;
+        w.periodic = es.periodic && grid.mode == ObserverTimeGrid::Mode::periodic;
+        prepare(w, result.signals[o], es, motion, grid);
+      }
+      for (long e = 0; e < n_thk; ++e)
+        for (ObserverWork& w : works) {
+          element_series(w, es, &es.thickness[e * n], thickness_p);
+          accumulate(w, n, *w.thickness);
+        }
+      for (long e = 0; e < n_cpt; ++e)
+        for (ObserverWork& w : works) {
+          element_series(w, es, &es.compact_thickness[e * n], compact_p);
+          accumulate(w, n, *w.thickness);
+        }
+      for (long e = 0; e < n_ld; ++e)
+        for (ObserverWork& w : works) {
+          element_series(w, es, &es.loading[e * n], loading_p);
+          accumulate(w, n, *w.loading);
+        }
+    } catch (...) {
+#pragma omp critical(rw_acoustics_failure)
+      if (!failure) failure = std::current_exception();
     }
-    for (long e = 0; e < n_thk; ++e)
-      for (ObserverWork& w : works) {
-        element_series(w, es, &es.thickness[e * n], thickness_p);
-        accumulate(w, n, *w.thickness);
-      }
-    for (long e = 0; e < n_cpt; ++e)
-      for (ObserverWork& w : works) {
-        element_series(w, es, &es.compact_thickness[e * n], compact_p);
-        accumulate(w, n, *w.thickness);
-      }
-    for (long e = 0; e < n_ld; ++e)
-      for (ObserverWork& w : works) {
-        element_series(w, es, &es.loading[e * n], loading_p);
-        accumulate(w, n, *w.loading);
-      }
   }
+  if (failure) std::rethrow_exception(failure);
   return result;
 }
 
