@@ -1,0 +1,34 @@
+#pragma once
+// NACA mean (camber) lines of the 4- and 5-digit families, the surface the thin-lifting-surface
+// panels lie on. Abbott & von Doenhoff, Theory of Wing Sections (1959), sec. 6.4 (4-digit) and
+// sec. 6.5 with table of mean-line constants (5-digit, normal and reflexed).
+#include <string>
+
+namespace rw::panel {
+
+class CamberLine {
+ public:
+  // designation: "0012", "2412", "23012", "23112" (reflexed), ... Only the mean-line digits matter;
+  // the thickness digits are ignored here. InputError for anything else.
+  explicit CamberLine(const std::string& designation);
+
+  // Camber z/c at chord fraction x/c in [0, 1].
+  double z(double x) const;
+  // Slope dz/dx.
+  double slope(double x) const;
+  // Zero-lift angle of attack (rad) by thin-airfoil theory, Abbott & von Doenhoff eq. 4.25:
+  // alpha_0 = -(1/pi) int_0^pi dz/dx (cos(theta) - 1) d(theta), x = (1 - cos theta)/2.
+  double zero_lift_angle() const;
+  const std::string& designation() const { return m_designation; }
+
+ private:
+  enum class Family { four_digit, five_digit, five_digit_reflexed };
+  std::string m_designation;
+  Family m_family = Family::four_digit;
+  double m_m = 0.0;   // 4-digit: max camber; 5-digit: the constant m of the mean-line table
+  double m_p = 0.0;   // 4-digit: position of max camber
+  double m_k1 = 0.0;  // 5-digit constants, scaled to the design lift coefficient
+  double m_k2_over_k1 = 0.0;
+};
+
+}  // namespace rw::panel

@@ -1,0 +1,40 @@
+#include "cpu/panel/near_wake.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rw::panel {
+
+NearWake::NearWake(int blades, int ns, double length_factor, double core_factor)
+    : m_blades(blades),
+      m_ns(ns),
+      m_length_factor(length_factor),
+      m_core_factor(core_factor),
+      m_end(blades, std::vector<Vec3>(ns + 1)),
+      m_markers(blades, std::vector<Vec3>(ns + 1)),
+      m_pending(blades, std::vector<Pending>(ns)) {}
+
+void NearWake::place_strip(int b, const SurfacePanels& s, const Vec3& free_stream, double dt) {
+  for (int j = 0; j <= m_ns; ++j) {
+    const double speed = norm(free_stream - s.te_vel[j]);
+    m_end[b][j] = s.te[j] + s.te_dir[j] * (m_length_factor * speed * dt);
+  }
+}
+
+void NearWake::place_straight(int b, const SurfacePanels& s, const Vec3& direction, double length) {
+  const Vec3 d = direction / norm(direction);
+  for (int j = 0; j <= m_ns; ++j) m_end[b][j] = s.te[j] + d * length;
+}
+
+void NearWake::start_markers_from_strip_ends() {
+  m_markers = m_end;
+  m_has_markers = true;
+}
+
+void NearWake::add_pending(SegmentSet& segments) const {
+  for (const auto& blade : m_pending)
+    for (const Pending& p : blade)
+      if (p.gamma != 0.0) segments.add(p.a, p.b, p.gamma, p.core);
+}
+
+}  // namespace rw::panel

@@ -1,0 +1,40 @@
+#pragma once
+// Rigid-rotor kinematics in the hub frame (case_model.hpp: z along the shaft, x towards the tail,
+// psi = 0 with the blade over the tail). The hub is fixed in the wind tunnel; the tunnel stream
+// U blows along the untilted tunnel's +x and the shaft is tilted aft by alpha_s, so in the hub
+// frame the free stream is U (cos alpha_s, 0, sin alpha_s): it comes up through a disc tilted
+// back (descent, positive alpha_s) and down through one tilted forward (propulsive trim). The
+// hub frame is inertial; all panel and wake computations are done in it.
+#include "common/case_model.hpp"
+#include "common/vec3.hpp"
+
+namespace rw::panel {
+
+class RotorKinematics {
+ public:
+  // initial_azimuth_rad: azimuth of blade 0 at t = 0.
+  RotorKinematics(const Case& c, double initial_azimuth_rad);
+
+  int sense() const { return m_sense; }
+  double omega() const { return m_omega; }  // rad/s, magnitude
+  // Azimuth of blade k at time t (rad, measured in the direction of rotation from the tail).
+  double azimuth(int blade, double t) const;
+  // Blade pitch at the bearing, theta(psi) = theta_0 + theta_1c cos psi + theta_1s sin psi
+  // + sum_n (theta_nc cos n psi + theta_ns sin n psi), and its time rate (rad/s).
+  double pitch(double psi) const;
+  double pitch_rate(double psi) const;
+  Vec3 free_stream() const { return m_free_stream; }  // m/s, hub frame
+  // Blade frame B at azimuth psi -> hub frame (rotation about z by sense * psi).
+  Vec3 to_hub(const Vec3& b, double psi) const;
+  // Angular velocity of the rotor, rad/s, hub frame.
+  Vec3 omega_vector() const { return Vec3{0.0, 0.0, m_sense * m_omega}; }
+
+ private:
+  int m_sense = 1;
+  double m_omega = 0.0, m_psi0 = 0.0;
+  int m_blades = 1;
+  PitchControl m_pitch;
+  Vec3 m_free_stream;
+};
+
+}  // namespace rw::panel

@@ -1,0 +1,187 @@
+#include "cpu/panel/rotor_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "common/units.hpp"
+
+namespace rw::panel {
+
+// The panels, the near-wake strip and the pending wake lines as the particle engine's external
+// field (same backend as the engine: the kernels read the engine's arrays in place).
+class RotorSolver::Field final : public particles::ExternalField {
+ public:
+  explicit Field(PanelKernels& k) : m_k(k) {}
+  void add_velocity(const particles::ParticleArraysView& p, const particles::MutableVelocityView& out,
+                    bool want_gradient, double /*time_s*/, void* stream) override {
+    m_k.add_field_at_particles(p, out, want_gradient, stream);
+  }
+
+ private:
+  PanelKernels& m_k;
+};
+
+RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, const Case& c) {
+  RotorLoads r;
+  for (const auto& blade : sections)
+    for (const SectionLoad& s : blade) {
+      r.force += s.force * s.width;
+      r.moment += (cross(s.position, s.force) + s.moment) * s.width;
+    }
+  const double sense = c.rotor.clockwise ? -1.0 : 1.0;
+  const double omega = c.operating.omega, R = c.rotor.radius, rho = c.operating.density;
+  r.thrust = r.force.z;
+  // The shaft supplies the torque that balances the aerodynamic moment about the rotation axis.
+  r.torque = -sense * r.moment.z;
+  r.power = r.torque * omega;
+  const double ref = rho * pi * R * R * (omega * R) * (omega * R);
+  if (ref > 0.0) {
+    r.ct = r.thrust / ref;
+    r.cq = r.torque / (ref * R);
+    r.cp = r.power / (ref * omega * R);
+  }
+  return r;
+}
+
+RotorSolver::RotorSolver(const Case& c, std::unique_ptr<PanelKernels> kernels,
+                         std::unique_ptr<particles::ParticleEngine> engine,
+                         std::unique_ptr<SectionPolars> polars, SolverOptions options)
+    : m_case(c),
+      m_options(options),
+      m_geometry(c.rotor, c.discretisation),
+      m_kinematics(c, options.initial_azimuth),
+      m_kernels(std::move(kernels)),
+      m_engine(std::move(engine)),
+      m_polars(std::move(polars)),
+      m_near(std::max(c.rotor.blades, 1), c.discretisation.spanwise_panels, c.wake.near_wake_length,
+             c.wake.core_size_factor) {
+  const int nb = std::max(c.rotor.blades, 1);
+  if (options.time_step > 0.0) {
+    m_dt = options.time_step;
+  } else if (c.operating.omega > 0.0 && c.discretisation.azimuth_step > 0.0) {
+    m_dt = c.discretisation.azimuth_step / c.operating.omega;
+  }
+  if (c.discretisation.chordwise_panels < 1 || c.discretisation.spanwise_panels < 1)
+    throw InputError("discretisation: need at least one chordwise and one spanwise panel");
+  m_deflections.assign(nb, {});
+  m_surface.resize(nb);
+  m_dp.assign(nb, {});
+  m_sections.assign(nb, {});
+  m_field = std::make_unique<Field>(*m_kernels);
+  if (m_engine) m_engine->set_external_field(m_field.get());
+}
+
+RotorSolver::~RotorSolver() {
+  if (m_engine) m_engine->set_external_field(nullptr);
+}
+
+void RotorSolver::set_deflections(int blade, std::span<const StationDeflection> d) {
+  if (!d.empty() && static_cast<int>(d.size()) != m_geometry.spanwise_panels() + 1)
+    throw Error("set_deflections: expected one deflection per spanwise node (" +
+                std::to_string(m_geometry.spanwise_panels() + 1) + ")");
+  m_deflections.at(blade).assign(d.begin(), d.end());
+}
+
+std::span<const double> RotorSolver::gamma(int blade) const {
+  const int np = m_surface[blade].panels();
+  return {m_gamma.data() + static_cast<std::size_t>(blade) * np, static_cast<std::size_t>(np)};
+}
+
+void RotorSolver::place_surfaces(double t) {
+  // Blade frame -> hub frame; body velocity = rotation + (pitch rate, elastic) motion in B.
+  const Vec3 omega = m_kinematics.omega_vector();
+  m_signature.clear();
+  std::vector<Vec3> xb, vb;
+  for (int b = 0; b < blades(); ++b) {
+    const double psi = m_kinematics.azimuth(b, t);
+    m_geometry.build(m_kinematics.pitch(psi), m_kinematics.pitch_rate(psi), m_deflections[b], xb, vb);
+    std::vector<Vec3> xh(xb.size()), vh(xb.size());
+    for (std::size_t k = 0; k < xb.size(); ++k) {
+      xh[k] = m_kinematics.to_hub(xb[k], psi);
+      vh[k] = m_kinematics.to_hub(vb[k], psi) + cross(omega, xh[k]);
+      m_signature.insert(m_signature.end(), {xb[k].x, xb[k].y, xb[k].z});
+    }
+    build_surface_panels(xh, vh, m_geometry.chordwise_panels(), m_geometry.spanwise_panels(),
+                         m_geometry.sense(), m_surface[b]);
+  }
+}
+
+void RotorSolver::ensure_factorised() {
+  // The strip far edges enter the matrix: add their offsets from the trailing edge, measured in
+  // the blade frame (lengths and the chordwise direction), to the signature.
+  for (int b = 0; b < blades(); ++b) {
+    const auto& e = m_near.strip_end(b);
+    for (std::size_t j = 0; j < e.size(); ++j) m_signature.push_back(norm(e[j] - m_surface[b].te[j]));
+  }
+  bool same = m_system.ready() && m_signature.size() == m_factored_signature.size();
+  const double tol = 1e-12 * std::max(m_case.rotor.radius, 1.0);
+  for (std::size_t k = 0; same && k < m_signature.size(); ++k)
+    same = std::abs(m_signature[k] - m_factored_signature[k]) <= tol;
+  if (same) return;
+  m_system.assemble(*m_kernels, m_surface, m_near.strip_ends(),
+                    m_options.lattice_core * m_case.rotor.radius);
+  m_factored_signature = m_signature;
+}
+
+std::vector<Vec3> RotorSolver::collocation_points() const {
+  std::vector<Vec3> pts;
+  for (const SurfacePanels& s : m_surface) pts.insert(pts.end(), s.colloc.begin(), s.colloc.end());
+  return pts;
+}
+
+void RotorSolver::compute_loads(const std::vector<Vec3>& wake_velocity,
+                                const std::vector<double>& dgdt) {
+  // Velocity of the strips (implicit part of the wake) at the collocation points, for Q.
+  SegmentSet strips;
+  for (int b = 0; b < blades(); ++b) {
+    const SurfacePanels& s = m_surface[b];
+    const double* g = m_gamma.data() + static_cast<std::size_t>(b) * s.panels();
+    for (int j = 0; j < s.ns; ++j) {
+      const auto c = strip_corners(s.te, m_near.strip_end(b), j, s.sense);
+      strips.add_ring(c[0], c[1], c[2], c[3], g[j * s.nc + s.nc - 1], 0.0);
+    }
+  }
+  const std::vector<Vec3> pts = collocation_points();
+  std::vector<Vec3> ustrip(pts.size());
+  m_kernels->segment_velocity(strips, pts, ustrip);
+  const Vec3 u_inf = m_kinematics.free_stream();
+  std::size_t off = 0;
+  for (int b = 0; b < blades(); ++b) {
+    const SurfacePanels& s = m_surface[b];
+    std::vector<Vec3> q(s.panels());
+    for (int p = 0; p < s.panels(); ++p)
+      q[p] = u_inf + wake_velocity[off + p] + ustrip[off + p] - s.body_vel[p];
+    pressure_jumps(s, m_gamma.data() + off, dgdt.data() + off, q.data(), m_case.operating.density,
+                   m_dp[b]);
+    panel::section_loads(s, m_geometry, m_dp[b], m_gamma.data() + off, u_inf, m_polars.get(),
+                  m_case.operating.density, m_case.operating.speed_of_sound, m_sections[b]);
+    off += s.panels();
+  }
+}
+
+void RotorSolver::solve_steady(double wake_length_m) {
+  const Vec3 u_inf = m_kinematics.free_stream();
+  place_surfaces(m_time);
+  for (int b = 0; b < blades(); ++b) {
+    const SurfacePanels& s = m_surface[b];
+    // Straight wake along the mean relative flow at the trailing edge (K&P sec. 12.3).
+    Vec3 rel{};
+    for (const Vec3& v : s.te_vel) rel += u_inf - v;
+    m_near.place_straight(b, s, rel, wake_length_m);
+  }
+  ensure_factorised();
+  const std::vector<Vec3> pts = collocation_points();
+  std::vector<double> rhs(pts.size());
+  std::size_t off = 0;
+  for (const SurfacePanels& s : m_surface) {
+    for (int p = 0; p < s.panels(); ++p) rhs[off + p] = -dot(u_inf - s.body_vel[p], s.normal[p]);
+    off += s.panels();
+  }
+  m_system.solve(rhs, m_gamma);
+  m_gamma_prev = m_gamma;
+  m_load_time = m_time;
+  compute_loads(std::vector<Vec3>(pts.size()), std::vector<double>(pts.size(), 0.0));
+}
+
+}  // namespace rw::panel

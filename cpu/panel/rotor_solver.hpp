@@ -1,0 +1,113 @@
+#pragma once
+// The unsteady panel method with vortex-particle wake for one rotor (GENUVP-style, the paper
+// sec. 2.1; DESIGN.md "Data flow of one time step", steps 1-6), with the per-step API the
+// aeroelastic coupling drives: set blade deflections, advance one step, read section loads and
+// panel pressure jumps / geometry (the acoustics' sources).
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "common/backend.hpp"
+#include "common/case_model.hpp"
+#include "common/particle_engine.hpp"
+#include "cpu/panel/blade_geometry.hpp"
+#include "cpu/panel/near_wake.hpp"
+#include "cpu/panel/panel_kernels.hpp"
+#include "cpu/panel/panel_system.hpp"
+#include "cpu/panel/rotor_kinematics.hpp"
+#include "cpu/panel/section_loads.hpp"
+#include "cpu/panel/surface_panels.hpp"
+
+namespace rw::panel {
+
+struct SolverOptions {
+  double initial_azimuth = 0.0;  // rad, azimuth of blade 0 at t = 0
+  double time_step = 0.0;        // s; 0 = Discretisation::azimuth_step / omega
+  // Core radius of the blade-lattice segments in the influence matrix, relative to the rotor
+  // radius: collocation points never lie on a segment, it only guards degenerate tip panels.
+  double lattice_core = 1e-6;
+};
+
+struct RotorLoads {
+  Vec3 force;          // N, hub frame, aerodynamic force on the rotor
+  Vec3 moment;         // N m, about the hub centre, hub frame
+  double thrust = 0.0; // N, along +z
+  double torque = 0.0; // N m, aerodynamic torque to be supplied by the shaft
+  double power = 0.0;  // W
+  double ct = 0.0, cq = 0.0, cp = 0.0;  // T/(rho pi R^2 (Omega R)^2), Q/(.. R), P/(.. Omega R)
+};
+
+// Rotor totals from section loads (sum over strips of force and moment per unit span times width).
+RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, const Case& c);
+
+class RotorSolver {
+ public:
+  // Kernels, particle engine and C81 polars for the backend, from the case.
+  RotorSolver(const Case& c, Backend backend, SolverOptions options = {});
+  // Explicit parts: engine and polars may be null (no free wake: steady solves only; potential
+  // lift only without drag and moment).
+  RotorSolver(const Case& c, std::unique_ptr<PanelKernels> kernels,
+              std::unique_ptr<particles::ParticleEngine> engine,
+              std::unique_ptr<SectionPolars> polars, SolverOptions options = {});
+  ~RotorSolver();
+
+  int blades() const { return static_cast<int>(m_surface.size()); }
+  const BladeGeometry& geometry() const { return m_geometry; }
+  const RotorKinematics& kinematics() const { return m_kinematics; }
+  // Spanwise node radii (m) at which deflections are given.
+  const std::vector<double>& node_radius() const { return m_geometry.node_radius(); }
+  void set_deflections(int blade, std::span<const StationDeflection> deflections);
+
+  // One time step: panel geometry at time(), release of the near wake into particles, solve,
+  // loads (at load_time() = the time() before the call), then the wake convects to time() + dt.
+  void advance();
+  // Steady solution with a frozen straight wake along the relative free stream at the trailing
+  // edge (vortex-lattice limit, K&P sec. 12.3), for fixed wings (omega = 0); no particles.
+  void solve_steady(double wake_length_m);
+
+  double time() const { return m_time; }
+  double load_time() const { return m_load_time; }
+  double dt() const { return m_dt; }
+  int steps() const { return m_steps; }
+  int factorisations() const { return m_system.factorisations(); }
+  double azimuth(int blade) const { return m_kinematics.azimuth(blade, m_load_time); }
+
+  const std::vector<SectionLoad>& section_loads(int blade) const { return m_sections[blade]; }
+  const std::vector<std::vector<SectionLoad>>& all_section_loads() const { return m_sections; }
+  const SurfacePanels& surface(int blade) const { return m_surface[blade]; }
+  const std::vector<double>& pressure_jump(int blade) const { return m_dp[blade]; }
+  // Ring strengths (m^2/s) of blade b, nc * ns.
+  std::span<const double> gamma(int blade) const;
+  const std::vector<Vec3>& strip_end(int blade) const { return m_near.strip_end(blade); }
+  RotorLoads rotor_loads() const { return rotor_totals(m_sections, m_case); }
+  particles::ParticleEngine* wake() { return m_engine.get(); }
+  const Case& case_data() const { return m_case; }
+
+ private:
+  class Field;
+  void place_surfaces(double t);
+  void ensure_factorised();
+  void compute_loads(const std::vector<Vec3>& wake_velocity, const std::vector<double>& dgdt);
+  std::vector<Vec3> collocation_points() const;
+
+  Case m_case;
+  SolverOptions m_options;
+  BladeGeometry m_geometry;
+  RotorKinematics m_kinematics;
+  std::unique_ptr<PanelKernels> m_kernels;
+  std::unique_ptr<particles::ParticleEngine> m_engine;
+  std::unique_ptr<SectionPolars> m_polars;
+  std::unique_ptr<Field> m_field;
+  NearWake m_near;
+  PanelSystem m_system;
+  std::vector<std::vector<StationDeflection>> m_deflections;
+  std::vector<SurfacePanels> m_surface;
+  std::vector<double> m_signature, m_factored_signature;  // rotating-frame geometry
+  std::vector<double> m_gamma, m_gamma_prev;
+  std::vector<std::vector<double>> m_dp;
+  std::vector<std::vector<SectionLoad>> m_sections;
+  double m_time = 0.0, m_load_time = 0.0, m_dt = 0.0;
+  int m_steps = 0;
+};
+
+}  // namespace rw::panel

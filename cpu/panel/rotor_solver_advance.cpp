@@ -1,0 +1,106 @@
+// One unsteady time step of the rotor (DESIGN.md, data flow steps 1-6): kept apart from the
+// steady solve because it drives the particle engine.
+#include <cmath>
+
+#include "common/error.hpp"
+#include "cpu/panel/rotor_solver.hpp"
+
+namespace rw::panel {
+
+void RotorSolver::advance() {
+  if (!m_engine) throw Error("RotorSolver::advance needs a particle engine for the free wake");
+  if (!(m_dt > 0.0)) throw InputError("time step: need omega > 0 and an azimuth step, or a time step");
+  const double t = m_time;
+  const Vec3 u_inf = m_kinematics.free_stream();
+  place_surfaces(t);
+  for (int b = 0; b < blades(); ++b) m_near.place_strip(b, m_surface[b], u_inf, m_dt);
+
+  // Release the near wake of the previous step into particles (strip strengths of t^{n-1}).
+  if (m_near.has_markers()) {
+    particles::ParticleArrays batch;
+    for (int b = 0; b < blades(); ++b) {
+      const SurfacePanels& s = m_surface[b];
+      std::vector<double> te(s.ns);
+      for (int j = 0; j < s.ns; ++j)
+        te[j] = m_gamma[static_cast<std::size_t>(b) * s.panels() + j * s.nc + s.nc - 1];
+      m_near.release(b, s, te.data(), t, batch);
+    }
+    if (batch.size() > 0) m_engine->append(batch.view());
+  }
+  ensure_factorised();
+
+  // Wake-induced velocity at the collocation points: particles plus pending lines.
+  const std::vector<Vec3> pts = collocation_points();
+  std::vector<Vec3> uw(pts.size()), upend(pts.size());
+  if (m_engine->count() > 0) m_engine->induced_velocity(pts, uw);
+  SegmentSet pending;
+  m_near.add_pending(pending);
+  if (pending.size() > 0) {
+    m_kernels->segment_velocity(pending, pts, upend);
+    for (std::size_t k = 0; k < pts.size(); ++k) uw[k] += upend[k];
+  }
+  std::vector<double> rhs(pts.size());
+  std::size_t off = 0;
+  for (const SurfacePanels& s : m_surface) {
+    for (int p = 0; p < s.panels(); ++p)
+      rhs[off + p] = -dot(u_inf + uw[off + p] - s.body_vel[p], s.normal[p]);
+    off += s.panels();
+  }
+  m_gamma_prev = m_gamma.empty() ? std::vector<double>(pts.size(), 0.0) : m_gamma;
+  m_system.solve(rhs, m_gamma);
+  std::vector<double> dgdt(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) dgdt[k] = (m_gamma[k] - m_gamma_prev[k]) / m_dt;
+  m_load_time = t;
+  compute_loads(uw, dgdt);
+
+  // Field on the particles during the step: blade rings, strips, pending lines.
+  SegmentSet field;
+  off = 0;
+  for (int b = 0; b < blades(); ++b) {
+    const SurfacePanels& s = m_surface[b];
+    for (int p = 0; p < s.panels(); ++p) {
+      const auto c = s.ring_corners(p);
+      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + p], 0.0);
+    }
+    for (int j = 0; j < s.ns; ++j) {
+      const auto c = strip_corners(s.te, m_near.strip_end(b), j, s.sense);
+      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + j * s.nc + s.nc - 1], 0.0);
+    }
+    off += s.panels();
+  }
+  m_near.add_pending(field);
+  m_kernels->set_field_segments(field);
+
+  // Markers: the strip ends, convected with the local velocity over the step (forward Euler).
+  m_near.start_markers_from_strip_ends();
+  std::vector<Vec3> mk;
+  for (const auto& line : m_near.markers()) mk.insert(mk.end(), line.begin(), line.end());
+  std::vector<Vec3> um(mk.size()), us(mk.size());
+  if (m_engine->count() > 0) m_engine->induced_velocity(mk, um);
+  m_kernels->segment_velocity(field, mk, us);
+  std::size_t k = 0;
+  for (auto& line : m_near.markers())
+    for (Vec3& x : line) {
+      x += (u_inf + um[k] + us[k]) * m_dt;
+      ++k;
+    }
+  if (m_engine->count() > 0) {
+    m_engine->step(m_dt, t, u_inf);
+    const WakeModel& w = m_case.wake;
+    if (w.prune_age > 0.0 || w.prune_radius > 0.0 || w.prune_min_strength > 0.0) {
+      particles::PruneCriteria pc;
+      if (w.prune_age > 0.0) pc.max_age_s = w.prune_age;
+      if (w.prune_radius > 0.0) {
+        pc.use_box = true;
+        const double r = w.prune_radius;
+        pc.keep_box = particles::Box{Vec3{-r, -r, -r}, Vec3{r, r, r}};
+      }
+      pc.min_alpha_m3_s = w.prune_min_strength;
+      m_engine->prune(pc, t + m_dt);
+    }
+  }
+  m_time = t + m_dt;
+  ++m_steps;
+}
+
+}  // namespace rw::panel

@@ -1,0 +1,62 @@
+#pragma once
+// Loads of the thin lifting surface: pressure jump per panel from the unsteady Bernoulli equation
+// (Katz & Plotkin, Low-Speed Aerodynamics, 2nd ed., eq. 13.150), section forces per spanwise strip,
+// the effective angle of attack that the computed lift implies (free wake fully included), and the
+// section drag and pitching moment from the airfoil tables at that angle and the section Mach
+// number (the paper, sec. 2.3: potential lift from the panels, viscous drag and moment from C81).
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "cpu/panel/blade_geometry.hpp"
+#include "cpu/panel/surface_panels.hpp"
+
+namespace rw::panel {
+
+// Section drag and quarter-chord moment coefficients at radius r (m), alpha (rad), Mach.
+class SectionPolars {
+ public:
+  virtual ~SectionPolars() = default;
+  virtual double cd(double r, double alpha, double mach) const = 0;
+  virtual double cm(double r, double alpha, double mach) const = 0;
+};
+
+// Pressure jump p_lower - p_upper (Pa) of every panel, "upper" on the side the normal points to,
+// from the unsteady Bernoulli equation for a thin surface (K&P eq. 13.150):
+//   dp = rho [ Q . grad(Gamma) + dGamma/dt ],
+// with Q the velocity of the fluid relative to the panel (free stream + wake-induced - body
+// velocity) at the collocation point. The convective term is evaluated as the Kutta-Joukowski
+// force rho Q x (net circulation x segment) on the lattice segments that bound the panel's ring,
+// divided by the panel area: the bound (spanwise) segment with Gamma_ij - Gamma_i-1,j is K&P's
+// Q . tau_c dGamma/dc term, the chordwise side segments with Gamma_ij - Gamma_i,j+-1 their
+// Q . tau_s dGamma/ds term, without assuming orthogonal panel edges (curved planforms) and with
+// the free-edge segments of root and tip included. gamma, dgamma_dt: this blade's nc * ns values.
+void pressure_jumps(const SurfacePanels& s, const double* gamma, const double* dgamma_dt,
+                    const Vec3* q, double rho, std::vector<double>& dp);
+
+struct SectionLoad {
+  double r = 0.0;          // m, strip mid-span radius
+  double chord = 0.0;      // m
+  double width = 0.0;      // m, spanwise width of the strip
+  double dL_dr = 0.0;      // N/m, lift normal to the effective inflow
+  double dD_dr = 0.0;      // N/m, profile drag from the table, along the effective inflow
+  double dM_dr = 0.0;      // N m/m, quarter-chord moment from the table, nose up positive
+  double cn = 0.0;         // normal force coefficient (normal to the chord)
+  double cm = 0.0;
+  double cn_m2 = 0.0;      // cn * Mach^2
+  double cl = 0.0;         // lift coefficient
+  double alpha_eff = 0.0;  // rad
+  double mach = 0.0;       // from the kinematic velocity normal to the span
+  double speed = 0.0;      // m/s, same velocity
+  double gamma = 0.0;      // m^2/s, bound circulation (trailing-edge ring strength)
+  Vec3 position;           // quarter-chord point, hub frame
+  Vec3 force;              // N/m, hub frame
+  Vec3 moment;             // N m/m, hub frame
+};
+
+// Section loads of every strip from the panel pressure jumps; polars may be null (potential lift
+// only: drag and moment zero).
+void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::vector<double>& dp,
+                   const double* gamma, const Vec3& free_stream, const SectionPolars* polars,
+                   double rho, double speed_of_sound, std::vector<SectionLoad>& out);
+
+}  // namespace rw::panel
