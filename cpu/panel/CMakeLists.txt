@@ -2,13 +2,9 @@
 add_library(rw_panel STATIC
   camber_line.cpp spacing.cpp blade_geometry.cpp rotor_kinematics.cpp surface_panels.cpp
   panel_kernels_cpu.cpp panel_system.cpp near_wake.cpp section_loads.cpp rotor_solver.cpp
-  near_wake_release.cpp rotor_solver_advance.cpp)
-target_link_libraries(rw_panel PUBLIC rw_common rw_backend PRIVATE rw_warnings)
-# The convenience constructor and the driver need the particle engine and the airfoil tables.
-if(TARGET rw_particles AND EXISTS ${CMAKE_SOURCE_DIR}/common/airfoil_table.hpp)
-  target_sources(rw_panel PRIVATE rotor_solver_backend.cpp c81_polars.cpp)
-  target_link_libraries(rw_panel PUBLIC rw_particles)
-endif()
+  near_wake_release.cpp rotor_solver_advance.cpp rotor_solver_backend.cpp c81_polars.cpp
+  run_rigid.cpp)
+target_link_libraries(rw_panel PUBLIC rw_common rw_backend rw_particles PRIVATE rw_warnings)
 if(RW_HAVE_CUDA)
   target_link_libraries(rw_panel PUBLIC rw_panel_cuda)
 else()

@@ -10,16 +10,21 @@
 // previous step, convected with the local flow over that step. Before the solve at t^n, the region
 // between E^n and M^n is released as particles with the strip strength of t^{n-1} (the dipole
 // sheet that left the strip during the step):
-//  - trailing vorticity: one particle per node line k at (E_k + M_k)/2 with
-//    alpha = (Gamma_k - Gamma_{k-1}) (edge vector), Gamma = 0 beyond root and tip;
-//  - shed vorticity: one particle per strip at the middle of M_j M_{j+1}, summing the released
-//    region's far edge and the previous region's near edge (which travelled with the markers);
+//  - trailing vorticity: the edge E_k M_k of node line k with circulation Gamma_k - Gamma_{k-1}
+//    (Gamma = 0 beyond root and tip);
+//  - shed vorticity: the edge M_j M_{j+1} of strip j, summing the released region's far edge and
+//    the previous region's near edge (which travelled with the markers);
+//  a shed edge's vorticity (circulation x edge vector) is split over a few particles along it, so
+//  that they are about as far apart along the span as the shed rows are apart streamwise (the
+//  shed vortex behind a trailing edge is then resolved at the step's length, not the strip's
+//  width: Wagner's lift build-up depends on it); trailing edges give one particle each;
 //  - the released region's near edge stays a "pending" line vortex on E^n until the next release,
 //    where together with the strip's far edge it forms the newest shed vorticity
 //    Gamma^{n-1} - Gamma^n.
 // Every placement scales with dt (E at eps V dt behind the trailing edge, particles between E and
 // the convected markers), so the wake converges as dt -> 0. Core size: core_size_factor times the
-// released region's larger side (its span width or its streamwise length), the local panel size.
+// larger of the particle spacing along the edge and the row spacing across it (the local size of
+// the released wake panel), so that the particle sheet overlaps.
 #include <cstdint>
 #include <vector>
 
@@ -54,7 +59,7 @@ class NearWake {
   // strengths of the previous step te_gamma_prev (ns values). No-op before markers exist.
   void release(int blade, const SurfacePanels& s, const double* te_gamma_prev, double time_s,
                particles::ParticleArrays& out);
-  // Pending near edges of the latest release, as segments with their particle core.
+  // Pending near edges of the latest release, as sharp segments (see release()).
   void add_pending(SegmentSet& segments) const;
   // Markers of the next step: the strip ends now, to be convected by the caller.
   std::vector<std::vector<Vec3>>& markers() { return m_markers; }

@@ -6,17 +6,42 @@
 
 namespace rw::panel {
 
+namespace {
+
+// At most this many particles per released edge: bounds the particle count where the released
+// region is very elongated (tip strips of a cosine-spaced rotor blade).
+constexpr int kMaxParticlesPerEdge = 6;
+
+// An edge of vector `edge` (circulation already in it) with midpoint `mid`, between rows of
+// other particles spaced `across` apart, becomes n particles at spacing |edge| / n close to
+// `across`, each with core factor * max(spacing, across): the particle sheet then overlaps in
+// both directions (Winckelmans & Leonard 1993: cores must exceed the particle spacing).
+void emit_edge(const Vec3& mid, const Vec3& edge, double across, double core_factor, bool split,
+               std::int32_t tag, double time_s, particles::ParticleArrays& out) {
+  const double len = norm(edge);
+  if (len == 0.0) return;
+  int n = split && across > 0.0 ? static_cast<int>(std::ceil(len / across - 1e-9)) : 1;
+  n = std::clamp(n, 1, kMaxParticlesPerEdge);
+  const double spacing = len / n;
+  const double core = core_factor * std::max(spacing, across);
+  for (int k = 0; k < n; ++k) {
+    const double f = (k + 0.5) / n - 0.5;
+    out.push_back(mid + edge * f, edge / static_cast<double>(n), core, tag, time_s);
+  }
+}
+
+}  // namespace
+
 void NearWake::release(int b, const SurfacePanels& s, const double* g, double time_s,
                        particles::ParticleArrays& out) {
   if (!m_has_markers) return;
   const std::vector<Vec3>& E = m_end[b];
   const std::vector<Vec3>& M = m_markers[b];
-  // Size of each released region (local wake panel) and the cores that follow from it.
-  std::vector<double> size(m_ns);
+  // Sides of each released region (local wake panel): span width and streamwise length.
+  std::vector<double> span(m_ns), stream(m_ns);
   for (int j = 0; j < m_ns; ++j) {
-    const double span = norm(E[j + 1] - E[j]);
-    const double stream = 0.5 * (norm(M[j] - E[j]) + norm(M[j + 1] - E[j + 1]));
-    size[j] = std::max(span, stream);
+    span[j] = norm(E[j + 1] - E[j]);
+    stream[j] = 0.5 * (norm(M[j] - E[j]) + norm(M[j + 1] - E[j + 1]));
   }
   // Trailing vorticity along node line k: rings j = k - 1 and j = k share it (K&P 13.12).
   std::vector<Vec3> trail(m_ns + 1);
@@ -29,20 +54,24 @@ void NearWake::release(int b, const SurfacePanels& s, const double* g, double ti
     trail[k30] += e30 * g[j];
   }
   for (int k = 0; k <= m_ns; ++k) {
-    const double sz = k == 0 ? size[0] : (k == m_ns ? size[m_ns - 1] : 0.5 * (size[k - 1] + size[k]));
-    if (norm(trail[k]) == 0.0) continue;
-    out.push_back((E[k] + M[k]) * 0.5, trail[k], m_core_factor * sz,
-                  wake_tag(b, WakeKind::trailing, k), time_s);
+    // Trailing lines are spaced by the strip widths on either side.
+    const double across = k == 0 ? span[0] : (k == m_ns ? span[m_ns - 1] : 0.5 * (span[k - 1] + span[k]));
+    // Trailing edges stay one particle each: split, the long edges of the narrow tip strips of a
+    // cosine-spaced blade would become rows of particles with cores of the tip-strip width at tip
+    // vortex strength, which the explicit stretching step cannot integrate at rotor time steps
+    // (it diverges at 10 deg steps); one particle keeps its core at the released length.
+    emit_edge((E[k] + M[k]) * 0.5, trail[k], across, m_core_factor, false,
+              wake_tag(b, WakeKind::trailing, k), time_s, out);
   }
   for (int j = 0; j < m_ns; ++j) {
     const auto c = strip_corners(E, M, j, s.sense);
     // Far edge c2 -> c3 with Gamma_j plus the previous near edge, now on the marker line from c3
-    // to c2, with the previous strength.
-    const Vec3 alpha = (c[2] - c[3]) * (m_pending[b][j].gamma - g[j]);
-    if (norm(alpha) > 0.0)
-      out.push_back((c[2] + c[3]) * 0.5, alpha, m_core_factor * size[j],
-                    wake_tag(b, WakeKind::shed, j), time_s);
-    m_pending[b][j] = Pending{c[0], c[1], g[j], m_core_factor * size[j]};
+    // to c2, with the previous strength; shed rows are spaced by the streamwise length.
+    emit_edge((c[2] + c[3]) * 0.5, (c[2] - c[3]) * (m_pending[b][j].gamma - g[j]), stream[j],
+              m_core_factor, true, wake_tag(b, WakeKind::shed, j), time_s, out);
+    // The pending line is as sharp as the strip's far edge it cancels (up to the newest shed
+    // vorticity) at the collocation points: same (lattice) regularisation, no particle core.
+    m_pending[b][j] = Pending{c[0], c[1], g[j], 0.0};
   }
 }
 

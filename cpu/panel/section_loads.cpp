@@ -19,14 +19,18 @@ void pressure_jumps(const SurfacePanels& s, const double* gamma, const double* d
       // Bound segment: the ring's leading segment, shared with the trailing segment of ring i-1.
       const double g_c = i > 0 ? gamma[p - 1] : 0.0;
       Vec3 f = cross(q[p], c[1] - c[0]) * (gamma[p] - g_c);
-      // Side segments, shared with the neighbouring strips: half of their force to each panel,
-      // all of it on a free edge (root, tip), where there is no neighbour.
+      // Side segments, shared with the neighbouring strips: half of their force to each panel
+      // (a central difference of Gamma across the span, Gamma = 0 outside). On a free edge (root,
+      // tip) the outer half is dropped: the edge force rho Q x Gamma dc vanishes for flow along
+      // the edge, and what remains is cross-flow through the edge from wake particles passing
+      // next to it, which a lattice without a side-edge model does not resolve (kept whole, it
+      // puts spikes of |cl| > 1 on the narrow root strip of a cosine-spaced rotor blade).
       const int j30 = j + nb30, j12 = j + nb12;
       const bool in30 = j30 >= 0 && j30 < s.ns, in12 = j12 >= 0 && j12 < s.ns;
       const double g30 = in30 ? gamma[j30 * s.nc + i] : 0.0;
       const double g12 = in12 ? gamma[j12 * s.nc + i] : 0.0;
-      f += cross(q[p], c[0] - c[3]) * ((gamma[p] - g30) * (in30 ? 0.5 : 1.0));
-      f += cross(q[p], c[2] - c[1]) * ((gamma[p] - g12) * (in12 ? 0.5 : 1.0));
+      f += cross(q[p], c[0] - c[3]) * (0.5 * (gamma[p] - g30));
+      f += cross(q[p], c[2] - c[1]) * (0.5 * (gamma[p] - g12));
       dp[p] = rho * (dot(f, s.normal[p]) / s.area[p] + dgamma_dt[p]);
     }
 }

@@ -29,7 +29,7 @@ class SectionPolars {
 // divided by the panel area: the bound (spanwise) segment with Gamma_ij - Gamma_i-1,j is K&P's
 // Q . tau_c dGamma/dc term, the chordwise side segments with Gamma_ij - Gamma_i,j+-1 their
 // Q . tau_s dGamma/ds term, without assuming orthogonal panel edges (curved planforms) and with
-// the free-edge segments of root and tip included. gamma, dgamma_dt: this blade's nc * ns values.
+// half of each side segment's force given to each neighbouring panel (see section_loads.cpp). gamma, dgamma_dt: this blade's nc * ns values.
 void pressure_jumps(const SurfacePanels& s, const double* gamma, const double* dgamma_dt,
                     const Vec3* q, double rho, std::vector<double>& dp);
 
