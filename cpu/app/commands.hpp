@@ -13,6 +13,7 @@ struct RunOptions {
 };
 
 int run_command(const RunOptions& options);
+int noise_command(const std::string& job_file, const std::string& out_dir);
 int check_command(const std::string& case_file, const std::vector<std::string>& overrides);
 std::string version_text();
 

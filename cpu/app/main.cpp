@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
   check_cmd->add_option("case", check_file, "Case file (YAML)")->required()->check(CLI::ExistingFile);
   check_cmd->add_option("--set", check_overrides, "Override a case value: key.path=value");
 
+  std::string noise_file, noise_out = "out/noise";
+  CLI::App* noise_cmd = app.add_subcommand(
+      "noise", "Ffowcs Williams-Hawkings noise of a recorded or compact-line source (noise job YAML)");
+  noise_cmd->add_option("job", noise_file, "Noise job file (YAML)")->required()->check(CLI::ExistingFile);
+  noise_cmd->add_option("--out", noise_out, "Output folder (default: out/noise)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,6 +46,7 @@ int main(int argc, char** argv) {
     }
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check_file, check_overrides);
+    if (*noise_cmd) return noise_command(noise_file, noise_out);
     std::cout << app.help();
     return 0;
   } catch (const rw::InputError& e) {

@@ -36,7 +36,7 @@ std::string write_file(const std::string& dir, const std::string& name, const st
 TEST(NoiseJob, Uh1hHoverThicknessWritesHistoriesLevelsAndPlots) {
   const std::string out = scratch("uh1h_hover");
   const auto summaries =
-      run_noise_job_summary(test::source_path("cases/uh1h_hover_thickness.yaml"), out);
+      run_noise_job_summary(test::source_path("cases/noise/uh1h_hover_thickness.yaml"), out);
   ASSERT_EQ(summaries.size(), 2u);
   EXPECT_TRUE(fs::exists(out + "/summary.json"));
   EXPECT_TRUE(fs::exists(out + "/noise.resolved.yaml"));

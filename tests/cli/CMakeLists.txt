@@ -40,3 +40,12 @@ endif()
 add_test(NAME cli.bad_input_writes_nothing COMMAND ${CMAKE_COMMAND}
   -DRW=${rw} -DCASE=${cases}/caradonna_tung_hover.yaml -DOUT=${out}/bad
   -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_writes_nothing.cmake)
+
+# A noise job runs on its own and writes its results.
+add_test(NAME cli.noise_job COMMAND ${rw} noise ${cases}/noise/uh1h_hover_thickness.yaml --out ${out}/noise)
+set_tests_properties(cli.noise_job PROPERTIES PASS_REGULAR_EXPRESSION "noise results written to")
+
+# A run that goes wrong keeps what it wrote: summary.json says failed and why.
+add_test(NAME cli.failed_run_keeps_summary COMMAND ${CMAKE_COMMAND}
+  -DRW=${rw} -DCASE=${cases}/hart2_baseline.yaml -DOUT=${out}/failed
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/failed_run_keeps_summary.cmake)

@@ -6,7 +6,7 @@
 # needed to the accuracy of a thickness-noise signal, which the outer 30 % of the span dominates:
 # 0.15 R is used. Loading noise needs the panel method's pressure jumps (surface source history,
 # rw::acoustics::surface_emission); this job is thickness only.
-# Run: rotorwake noise cases/uh1h_hover_thickness.yaml --out out/uh1h_hover
+# Run: rotorwake noise cases/noise/uh1h_hover_thickness.yaml --out out/uh1h_hover
 medium:
   density_kg_m3: 1.225
   sound_speed_m_s: 340.3

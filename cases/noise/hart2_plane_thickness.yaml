@@ -10,7 +10,7 @@
 # rotated into them by the 5.3 deg shaft tilt: U = 32.9 (cos 5.3, 0, sin 5.3) m/s; plane centre
 # 2.215 (sin 5.3, 0, -cos 5.3) m, first axis along the tunnel (cos 5.3, 0, sin 5.3). Microphone
 # spacing 0.5 m (17 points streamwise over 8 m, 13 across over 6 m).
-# Run: rotorwake noise cases/hart2_plane_thickness.yaml --out out/hart2_plane
+# Run: rotorwake noise cases/noise/hart2_plane_thickness.yaml --out out/hart2_plane
 medium:
   density_kg_m3: 1.2055
   sound_speed_m_s: 341.7

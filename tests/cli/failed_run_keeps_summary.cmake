@@ -1,0 +1,18 @@
+# An elastic case cannot run without the aeroelastic coupling: the run must stop with a message
+# and leave case.resolved.yaml and a summary.json whose status is failed.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${RW} run ${CASE} --backend cpu --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "the run succeeded; expected it to stop")
+endif()
+foreach(f case.resolved.yaml summary.json rotorwake.log)
+  if(NOT EXISTS ${OUT}/${f})
+    message(FATAL_ERROR "${f} missing after a failed run")
+  endif()
+endforeach()
+file(READ ${OUT}/summary.json summary)
+string(JSON status GET "${summary}" status)
+string(JSON error GET "${summary}" error)
+if(NOT status STREQUAL "failed" OR error STREQUAL "")
+  message(FATAL_ERROR "summary.json: status '${status}', error '${error}'")
+endif()
