@@ -1,4 +1,4 @@
 rw_add_test(coupling_tests
   SOURCES load_transfer_test.cpp trim_controller_test.cpp periodicity_monitor_test.cpp
-          checkpoint_test.cpp
+          checkpoint_test.cpp acoustic_sources_test.cpp
   LIBS rw_coupling)

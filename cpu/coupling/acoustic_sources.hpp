@@ -1,0 +1,37 @@
+#pragma once
+// What joins the panel solver to the acoustics: the case's observer groups as microphone sets, and
+// a recorder that turns each time step's blade surfaces and pressure jumps into a frame of the
+// FW-H surface source history (each mean-surface panel an acoustic source, thickness from virtual
+// upper and lower panels of the section's thickness, the paper sec. 4 and Fig. 9).
+#include <vector>
+
+#include "common/case_model.hpp"
+#include "cpu/acoustics/observers.hpp"
+#include "cpu/acoustics/surface_source.hpp"
+
+namespace rw::panel {
+class RotorSolver;
+}
+
+namespace rw::coupling {
+
+acoustics::ObserverSet observers_from_case(const ObserverGroup& group);
+
+class SurfaceSourceRecorder {
+ public:
+  // Static panel geometry (chord lengths, section half thickness at panel edges) of the solver's
+  // blades; the section thickness follows the NACA 4-digit distribution, which the 5-digit family
+  // shares, scaled by the airfoil's thickness ratio blended along the span like the mean line.
+  explicit SurfaceSourceRecorder(const panel::RotorSolver& solver);
+
+  // Appends the state after the solver's last advance() (source time = its load time).
+  void record(const panel::RotorSolver& solver);
+  // Keeps only the last `frames` frames (one revolution) and marks the history periodic.
+  acoustics::SurfaceSourceHistory last_period(int frames) const;
+  std::size_t frames() const { return m_history.frames.size(); }
+
+ private:
+  acoustics::SurfaceSourceHistory m_history;
+};
+
+}  // namespace rw::coupling
