@@ -7,6 +7,24 @@
 namespace rw::beam {
 
 void BeamSystem::start_dynamics() {
+  // At rest in frame a: every rate zero, so the velocity unknowns follow from the velocity
+  // relations, V = (R C)^T w x (x0 + u) and Omega = (R C)^T w (element rows 12..17).
+  const int ne = m_mesh.n_elements();
+  double local[kLocal];
+  for (int i = 0; i < ne; ++i) {
+    gather(i, m_x, local);
+    V3<double> ta{local[3], local[4], local[5]}, tb{local[21], local[22], local[23]};
+    if (element_inputs(i, m_x, RateModel{}).b_other_chart) tb = wm::other_chart(tb);
+    const M3<double> t =
+        mul(wm::rotation_matrix(scale(add(ta, tb), 0.5)), m_mesh.elements[i].frame);
+    V3<double> pos = m_mesh.elements[i].midpoint;
+    for (int k = 0; k < 3; ++k) pos[k] += 0.5 * (local[k] + local[18 + k]);
+    const V3<double> v = mul_t<double>(t, cross(m_omega, pos)), w = mul_t<double>(t, m_omega);
+    for (int k = 0; k < 3; ++k) {
+      m_x[18 * i + 12 + k] = v[k];
+      m_x[18 * i + 15 + k] = w[k];
+    }
+  }
   const int nn = m_mesh.n_nodes();
   m_q_n.resize(6 * nn);
   for (int j = 0; j < nn; ++j) {

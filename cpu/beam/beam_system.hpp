@@ -74,9 +74,10 @@ class BeamSystem {
   // frame's angular velocity are raised linearly over `load_steps` Newton solves.
   NewtonReport solve_steady(int load_steps = 1);
 
-  // Dynamics. start_dynamics() takes the current state as the initial condition with every rate
-  // zero (at rest in frame a, e.g. a steady solution); the first step after it is backward Euler
-  // (first order), later ones variable-step BDF2.
+  // Dynamics. start_dynamics() takes the current displacements, rotations and internal loads as
+  // the initial condition, at rest in frame a (every rate zero; the velocity unknowns are reset to
+  // match), e.g. a steady solution; the first step after it is backward Euler (first order),
+  // later ones variable-step BDF2.
   void start_dynamics();
   NewtonReport step(double dt);
   double time() const { return m_time; }
