@@ -24,8 +24,10 @@
 // Time derivatives enter as rate = a0 * value + history (BDF2, backward Euler, or a0 = 0 and
 // history = 0 for steady states), for the nodal u, theta and the element p, h.
 #include <array>
+#include <type_traits>
 
 #include "cpu/beam/beam_loads.hpp"
+#include "cpu/beam/dual_number.hpp"
 #include "cpu/beam/section_properties.hpp"
 #include "cpu/beam/wiener_milenkovic.hpp"
 
@@ -64,29 +66,68 @@ void put(S* p, const V3<S>& v) {
 template <class S>
 void element_momenta(const ElementInputs& in, const S* x, V3<S>& p, V3<S>& h);
 
+// The rotation-dependent part of the element (R, Qm and what they act on) depends on the six
+// rotation parameters only, so on duals it is carried with 6 directions and widened afterwards:
+// the same exact derivatives at a fraction of the cost.
+template <class S>
+struct RotationScalar {
+  using type = S;  // plain numbers stay plain
+  static type input(const S* x, int, int k) { return x[k]; }
+  static S widen(const type& v) { return v; }
+};
+template <>
+struct RotationScalar<Dual<kLocal>> {
+  using type = Dual<6>;
+  // Local index k (3..5 theta_a, 21..23 theta_b) as the rotation direction slot.
+  static type input(const Dual<kLocal>* x, int slot, int k) { return type::variable(x[k].v, slot); }
+  static Dual<kLocal> widen(const type& v) {
+    Dual<kLocal> w(v.v);
+    for (int k = 0; k < 3; ++k) {
+      w.d[3 + k] = v.d[k];
+      w.d[21 + k] = v.d[3 + k];
+    }
+    return w;
+  }
+};
+
 template <class S>
 void element_residual(const ElementInputs& in, const S* x, S* r) {
-  V3<S> ua = v3(x), tha = v3(x + 3), ub = v3(x + 18), thb = v3(x + 21);
+  using RT = RotationScalar<S>;
+  using Q = typename RT::type;
+  const V3<S> ua = v3(x), ub = v3(x + 18);
   const V3<S> force = v3(x + 6), moment = v3(x + 9), vel = v3(x + 12), angvel = v3(x + 15);
+  V3<Q> tha{RT::input(x, 0, 3), RT::input(x, 1, 4), RT::input(x, 2, 5)};
+  V3<Q> thb{RT::input(x, 3, 21), RT::input(x, 4, 22), RT::input(x, 5, 23)};
   const double a0 = in.a0;
-  auto rate = [a0](const V3<S>& q, const double* h) {
-    return V3<S>{a0 * q[0] + h[0], a0 * q[1] + h[1], a0 * q[2] + h[2]};
+  auto rate = [a0](const auto& q, const double* h) {
+    using T = typename std::decay_t<decltype(q)>::value_type;
+    return V3<T>{a0 * q[0] + h[0], a0 * q[1] + h[1], a0 * q[2] + h[2]};
   };
-  const V3<S> ua_dot = rate(ua, in.hist_a.data()), tha_dot = rate(tha, in.hist_a.data() + 3);
-  const V3<S> ub_dot = rate(ub, in.hist_b.data());
-  V3<S> thb_dot = rate(thb, in.hist_b.data() + 3);
+  const V3<S> ua_dot = rate(ua, in.hist_a.data()), ub_dot = rate(ub, in.hist_b.data());
+  const V3<Q> tha_dot = rate(tha, in.hist_a.data() + 3);
+  V3<Q> thb_dot = rate(thb, in.hist_b.data() + 3);
   if (in.b_other_chart) {
     // c* = -16 c / (c.c); its rate: -16 / (c.c) (c_dot - 2 c (c . c_dot) / (c.c)).
-    const S cc = dot(thb, thb);
-    const S f = -16.0 / cc;
-    const S g = 2.0 * dot(thb, thb_dot) / cc;
+    const Q cc = dot(thb, thb);
+    const Q f = -16.0 / cc;
+    const Q g = 2.0 * dot(thb, thb_dot) / cc;
     thb_dot = scale(sub(thb_dot, scale(thb, g)), f);
     thb = scale(thb, f);
   }
-  const V3<S> c = scale(add(tha, thb), 0.5);
-  const V3<S> c_dot = scale(add(tha_dot, thb_dot), 0.5);
-  const M3<S> t = mul(wm::rotation_matrix(c), in.frame);  // B -> a
-  const M3<S> qm = wm::tangent_material(c);
+  const V3<Q> c = scale(add(tha, thb), 0.5);
+  const V3<Q> c_dot = scale(add(tha_dot, thb_dot), 0.5);
+  const M3<Q> tq = mul(wm::rotation_matrix(c), in.frame);  // B -> a
+  const M3<Q> qmq = wm::tangent_material(c);
+  const V3<Q> qdth_q = mul<Q>(qmq, scale(sub(thb, tha), 1.0 / in.length));
+  const V3<Q> rel_q = mul_t<Q>(in.frame, mul<Q>(qmq, c_dot));
+  M3<S> t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t[i][j] = RT::widen(tq[i][j]);
+  V3<S> qdth, rel;
+  for (int k = 0; k < 3; ++k) {
+    qdth[k] = RT::widen(qdth_q[k]);
+    rel[k] = RT::widen(rel_q[k]);
+  }
 
   // Strains from resultants (mixed formulation: the compliance is used, so rigid limits are fine).
   S strain[6];
@@ -104,8 +145,7 @@ void element_residual(const ElementInputs& in, const S* x, S* r) {
   // Compatibility (rows 6..11).
   const V3<double> ce1{in.frame[0][0], in.frame[1][0], in.frame[2][0]};
   for (int k = 0; k < 3; ++k) r[6 + k] = (ub[k] - ua[k]) / len - (tangent[k] - ce1[k]);
-  const V3<S> dth = scale(sub(thb, tha), 1.0 / len);
-  const V3<S> qdth = mul<S>(qm, dth), ckappa = mul<S>(in.frame, kappa);
+  const V3<S> ckappa = mul<S>(in.frame, kappa);
   for (int k = 0; k < 3; ++k) r[9 + k] = qdth[k] - ckappa[k];
 
   // Velocity relations (rows 12..17).
@@ -114,7 +154,6 @@ void element_residual(const ElementInputs& in, const S* x, S* r) {
   const V3<S> w = lift<S>(in.omega);
   const V3<S> v_a = add(u_dot, cross(w, pos));
   const V3<S> v_b = mul_t<S>(t, v_a), w_b = mul_t<S>(t, in.omega);
-  const V3<S> rel = mul_t<S>(in.frame, mul<S>(qm, c_dot));
   for (int k = 0; k < 3; ++k) {
     r[12 + k] = vel[k] - v_b[k];
     r[15 + k] = angvel[k] - w_b[k] - rel[k];
