@@ -28,7 +28,7 @@ inline std::string backend_name(const ::testing::TestParamInfo<Backend>& info) {
 
 }  // namespace rw::particles::test
 
-#define RW_INSTANTIATE_FOR_BACKENDS(Suite)                                                \
-  INSTANTIATE_TEST_SUITE_P(Backends, Suite,                                               \
-                           ::testing::Values(::rw::Backend::cpu, ::rw::Backend::cuda),    \
+#define RW_INSTANTIATE_FOR_BACKENDS(Suite)                                             \
+  INSTANTIATE_TEST_SUITE_P(Backends, Suite,                                            \
+                           ::testing::Values(::rw::Backend::cpu, ::rw::Backend::cuda), \
                            ::rw::particles::test::backend_name)
