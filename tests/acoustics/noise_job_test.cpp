@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -79,6 +81,41 @@ TEST(NoiseJob, Uh1hHoverThicknessWritesHistoriesLevelsAndPlots) {
   EXPECT_EQ(j["groups"].size(), 2u);
   EXPECT_NE(j["formulation"].get<std::string>().find("quadrupole not included"), std::string::npos);
   EXPECT_NEAR(j["groups"][0]["bpf_hz"].get<double>(), 2.0 * 2736.6 / 60.0, 1e-9);
+}
+
+// The ANOPP2 rotor as a noise job (compact-line file, carried observers): its written
+// one-revolution histories, extended periodically and interpolated (periodic cubic Lagrange) at the
+// ANOPP2 reception times, agree with ANOPP2's const_vel 2200 rpm histories within 1 % of
+// peak-to-peak (the library path is checked over all 44 histories in anopp2_comparison_test.cpp).
+TEST(NoiseJob, Anopp2RotorJobMatchesAnopp2) {
+  const std::string out = scratch("anopp2_job");
+  run_noise_job(test::source_path("cases/anopp2_rotor_2200rpm.yaml"), out);
+  const double period = 60.0 / 2200.0;
+  const char* refs[] = {"anopp2_const_vel_omega11.csv", "anopp2_const_vel_omega11_theta-45.csv"};
+  for (int o = 0; o < 2; ++o) {
+    const auto hist = test::read_csv_table(out + "/anopp2_observers/histories/obs000" +
+                                           std::to_string(o) + ".csv");
+    const auto ref = test::read_csv_table(test::source_path("cases/reference/anopp2/") + refs[o]);
+    const int n = static_cast<int>(hist.size());
+    const double t0 = hist[0][0], dt = period / n;
+    for (int col = 1; col <= 2; ++col) {  // thickness, loading
+      double mn = 1e300, mx = -1e300, err = 0.0;
+      for (const auto& row : ref) {
+        double u = (row[0] - t0) / dt;
+        u -= n * std::floor(u / n);
+        const int j = static_cast<int>(std::floor(u));
+        const double x = u - j;
+        const double w[4] = {-x * (x - 1) * (x - 2) / 6, (x + 1) * (x - 1) * (x - 2) / 2,
+                             -(x + 1) * x * (x - 2) / 2, (x + 1) * x * (x - 1) / 6};
+        double p = 0.0;
+        for (int q = 0; q < 4; ++q) p += w[q] * hist[((j - 1 + q) % n + n) % n][col];
+        err = std::max(err, std::abs(p - row[col]));
+        mn = std::min(mn, row[col]);
+        mx = std::max(mx, row[col]);
+      }
+      EXPECT_LT(err / (mx - mn), 0.01) << refs[o] << (col == 1 ? " thickness" : " loading");
+    }
+  }
 }
 
 TEST(NoiseJob, MisspelledKeyIsRejectedWithFileLineAndKey) {
