@@ -104,9 +104,16 @@ void accumulate(const ObserverWork& w, int n_steps, std::vector<double>& out) {
     }
     if (j_hi < j_lo) continue;
     const IntervalInterpolant f(t, p, k, w.how);
+    // Periodic: reception times lie within about one period of the grid start, so wrapping by
+    // whole periods takes a step or two (an integer modulo per point would cost more).
+    long jj = j_lo;
+    if (w.periodic) {
+      while (jj < 0) jj += w.n;
+      while (jj >= w.n) jj -= w.n;
+    }
     for (long j = j_lo; j <= j_hi; ++j) {
-      const long jj = w.periodic ? ((j % w.n) + w.n) % w.n : j;
       out[jj] += f(w.ts + j * w.dtg);
+      if (++jj == w.n) jj = 0;
     }
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Reads numeric comma-separated tables for the acoustics tests ('#' comment lines and one
 // optional non-numeric header line are skipped).
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
