@@ -17,10 +17,10 @@ namespace {
 using input::MapReader;
 namespace unit = input::unit;
 
-Vec3 vec3(MapReader& r, const std::string& key, std::optional<Vec3> fallback = {}) {
+Vec3 vec3(MapReader& r, const std::string& key, input::Unit u, std::optional<Vec3> fallback = {}) {
   std::optional<std::vector<double>> fb;
   if (fallback) fb = std::vector<double>{fallback->x, fallback->y, fallback->z};
-  const std::vector<double> v = r.numbers(key, unit::m, input::any(), fb);
+  const std::vector<double> v = r.numbers(key, u, input::any(), fb);
   if (v.size() != 3)
     r.fail(key, "a list of 3 numbers (x, y, z)", std::to_string(v.size()) + " numbers");
   return Vec3{v[0], v[1], v[2]};
@@ -47,12 +47,12 @@ Group read_group(MapReader& g) {
     for (std::size_t i = 0; i < v.size(); i += 3) pts.push_back(Vec3{v[i], v[i + 1], v[i + 2]});
     out.set = point_observers(pts);
   } else if (type == "line") {
-    const Vec3 a = vec3(g, "start_m"), b = vec3(g, "end_m");
+    const Vec3 a = vec3(g, "start_m", unit::m), b = vec3(g, "end_m", unit::m);
     out.set = line_observers(a, b, g.integer("points", 2, 100000));
   } else if (type == "plane") {
-    const Vec3 c = vec3(g, "centre_m");
-    const Vec3 u = vec3(g, "u_axis", Vec3{1.0, 0.0, 0.0});
-    const Vec3 v = vec3(g, "v_axis", Vec3{0.0, 1.0, 0.0});
+    const Vec3 c = vec3(g, "centre_m", unit::m);
+    const Vec3 u = vec3(g, "u_axis", unit::none, Vec3{1.0, 0.0, 0.0});
+    const Vec3 v = vec3(g, "v_axis", unit::none, Vec3{0.0, 1.0, 0.0});
     if (norm(cross(u, v)) < 1e-9 * norm(u) * norm(v))
       g.fail("v_axis", "an axis not parallel to u_axis", "a parallel one");
     const double hu = g.number("half_u_m", unit::m, input::positive());
@@ -60,7 +60,7 @@ Group read_group(MapReader& g) {
     const int nu = g.integer("n_u", 2, 10000), nv = g.integer("n_v", 2, 10000);
     out.set = plane_observers(c, u, v, hu, hv, nu, nv);
   } else {
-    const Vec3 c = vec3(g, "centre_m", Vec3{});
+    const Vec3 c = vec3(g, "centre_m", unit::m, Vec3{});
     const double r = g.number("radius_m", unit::m, input::positive());
     out.set = sphere_observers(c, r, g.integer("polar_points", 2, 10000),
                                g.integer("azimuth_points", 1, 10000));
@@ -96,7 +96,7 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
   const std::string frame_type = fr.choice("type", {"flight", "wind_tunnel"});
   HubMotion motion;
   if (frame_type == "flight") {
-    motion = flight_frame(vec3(fr, "hub_velocity_m_s", Vec3{}),
+    motion = flight_frame(vec3(fr, "hub_velocity_m_s", unit::m_s, Vec3{}),
                           fr.flag("observers_move_with_hub", true));
     if (!motion.observers_move_with_hub && norm(motion.hub_velocity_m_s) > 0.0)
       fr.fail("observers_move_with_hub",
@@ -104,7 +104,7 @@ std::vector<NoiseSummary> run_noise_job_summary(const std::string& yaml_path,
               "carried with the hub)",
               "false");
   } else {
-    motion = wind_tunnel_frame(vec3(fr, "free_stream_m_s"));
+    motion = wind_tunnel_frame(vec3(fr, "free_stream_m_s", unit::m_s));
   }
   if (norm(motion.hub_velocity_m_s) >= 0.95 * medium.sound_speed_m_s)
     fr.fail(frame_type == "flight" ? "hub_velocity_m_s" : "free_stream_m_s",
