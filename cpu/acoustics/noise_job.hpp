@@ -1,8 +1,9 @@
 #pragma once
 // `rotorwake noise JOB.yaml --out DIR`: a self-contained noise prediction from a compact-line
 // load file or a rigid NACA blade (thickness), for observer groups (points, lines, planes,
-// spheres). Writes per group: histories/, spectra.csv, levels.csv, observers.json, plots; and
-// summary.json plus noise.resolved.yaml (every key with its default) in DIR.
+// spheres). Writes per group: histories/, spectra.csv, bpf_harmonics.csv, levels.csv,
+// observers.json, plots; and summary.json plus noise.resolved.yaml (every key with its default) in
+// DIR.
 #include <string>
 #include <vector>
 

@@ -141,6 +141,22 @@ void write_spectra(const std::string& dir, const NoiseResult& result) {
   }
 }
 
+void write_bpf_harmonics(const std::string& dir, const NoiseResult& result,
+                         const std::vector<ObserverLevels>& levels, int blade_count) {
+  std::ofstream out = open_out(dir + "/bpf_harmonics.csv");
+  out << kNoQuadrupole << "# SPL in dB re 20 uPa per blade-passage harmonic (-999: silent)\n";
+  out << "observer,harmonic,frequency_hz,spl_total_db,spl_thickness_db,spl_loading_db\n";
+  const double bpf = blade_count / result.period_s;
+  for (std::size_t o = 0; o < levels.size(); ++o) {
+    const ObserverLevels& l = levels[o];
+    for (std::size_t n = 0; n < l.total.bpf_harmonic_spl_db.size(); ++n)
+      out << o << "," << n + 1 << "," << (n + 1) * bpf << ","
+          << finite_or(l.total.bpf_harmonic_spl_db[n], -999.0) << ","
+          << finite_or(l.thickness.bpf_harmonic_spl_db[n], -999.0) << ","
+          << finite_or(l.loading.bpf_harmonic_spl_db[n], -999.0) << "\n";
+  }
+}
+
 void write_levels(const std::string& dir, const ObserverSet& observers,
                   const std::vector<ObserverLevels>& levels) {
   std::ofstream out = open_out(dir + "/levels.csv");
@@ -198,6 +214,7 @@ NoiseSummary write_noise_group(const std::string& dir, const std::string& group,
   write_pressure_histories(dir, observers, result);
   write_spectra(dir, result);
   write_levels(dir, observers, lv);
+  write_bpf_harmonics(dir, result, lv, blade_count);
   write_layout(dir, observers, rotor_radius_m);
   if (plot) plot_noise(dir, python, RW_ACOUSTICS_PLOT_SCRIPT);
   return summarize(group, observers, result, lv, blade_count);

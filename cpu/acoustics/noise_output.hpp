@@ -51,6 +51,9 @@ void write_pressure_histories(const std::string& dir, const ObserverSet& observe
                               const NoiseResult& result);
 // dir/spectra.csv: per observer and bin: frequency and SPL of total, thickness and loading.
 void write_spectra(const std::string& dir, const NoiseResult& result);
+// dir/bpf_harmonics.csv: SPL per blade-passage harmonic (total, thickness, loading) per observer.
+void write_bpf_harmonics(const std::string& dir, const NoiseResult& result,
+                         const std::vector<ObserverLevels>& levels, int blade_count);
 // dir/levels.csv: observer positions, layout coordinates and levels.
 void write_levels(const std::string& dir, const ObserverSet& observers,
                   const std::vector<ObserverLevels>& levels);

@@ -43,7 +43,8 @@ TEST(NoiseJob, Uh1hHoverThicknessWritesHistoriesLevelsAndPlots) {
   EXPECT_TRUE(fs::exists(out + "/summary.json"));
   EXPECT_TRUE(fs::exists(out + "/noise.resolved.yaml"));
   const std::string g = out + "/inplane_3R";
-  for (const char* f : {"/histories/obs0000.csv", "/spectra.csv", "/levels.csv", "/observers.json"})
+  for (const char* f : {"/histories/obs0000.csv", "/spectra.csv", "/levels.csv",
+                        "/bpf_harmonics.csv", "/observers.json"})
     EXPECT_TRUE(fs::exists(g + f)) << f;
 
   // The job's history equals the library evaluated directly with the same description.
