@@ -11,8 +11,9 @@ namespace rw::acoustics {
 //   (c^2 - |v|^2) s^2 - 2 (d.v) s - |d|^2 = 0,
 //   s = [ d.v + sqrt((d.v)^2 + (c^2 - |v|^2) |d|^2) ] / (c^2 - |v|^2),
 // the only non-negative root for a subsonic observer (|v| < c). Evaluated in the conjugate form
-// s = |d|^2 / [ sqrt(...) - d.v ], free of cancellation for any sign of d.v and exact (|d|/c)
-// for an observer at rest.
+// s = |d|^2 / [ sqrt(...) - d.v ]: no cancellation when the observer recedes from the source
+// (d.v < 0, where the textbook form subtracts nearly equal numbers), and exactly |d|/c for an
+// observer at rest.
 RW_HD double emission_delay_s(const Vec3& d, const Vec3& v_obs, double c) {
   const double dv = dot(d, v_obs);
   const double d2 = dot(d, d);
