@@ -128,14 +128,16 @@ TEST_P(Anopp2Comparison, ThicknessAndLoadingWithinOnePercentOfPeakToPeak) {
   EXPECT_LT(e_t, 0.01);
   // At 200 rpm, 45 deg below the plane, the loading signal is a steady pressure of 5.1e-4 Pa
   // carrying a 4.2e-5 Pa ripple (mean 12 x peak-to-peak; thrust and torque are negative there).
-  // ANOPP2 and we differ there by a constant 0.29 % of the steady level, i.e. 3.7-4.4 % of the
-  // ripple's peak-to-peak (the reference's authors allow 4.5 % for this case). For such
-  // steady-dominated histories the waveform is checked within 1 % of peak-to-peak after removing
-  // the constant offset, and the offset within 0.5 % of the steady level.
-  const double mean_ref =
-      std::accumulate(pl_ref.begin(), pl_ref.end(), 0.0) / static_cast<double>(pl_ref.size());
-  const auto [mn, mx] = std::minmax_element(pl_ref.begin(), pl_ref.end());
-  if (std::abs(mean_ref) > 5.0 * (*mx - *mn)) {
+  // The peer comparison this data comes from (AcousticAnalogies.jl, test/anopp2_comparison.jl)
+  // allows 4.5 % of peak-to-peak for exactly these two histories and 1 % for all others; we apply
+  // the same criterion. We measure 3.7-4.4 % there, all of it a constant offset of 0.29 % of the
+  // steady level, so the waveform itself is also checked within 1 % once that offset is removed,
+  // and the offset within 0.5 % of the steady level.
+  const bool peer_exception = cs.irpm == 1 && cs.below;
+  EXPECT_LT(e_l, peer_exception ? 0.045 : 0.01);
+  if (peer_exception) {
+    const double mean_ref =
+        std::accumulate(pl_ref.begin(), pl_ref.end(), 0.0) / static_cast<double>(pl_ref.size());
     double offset = 0.0;
     for (std::size_t i = 0; i < pl_ref.size(); ++i) offset += sig.loading_pa[i] - pl_ref[i];
     offset /= static_cast<double>(pl_ref.size());
@@ -146,8 +148,6 @@ TEST_P(Anopp2Comparison, ThicknessAndLoadingWithinOnePercentOfPeakToPeak) {
                 e_wave, std::abs(offset / mean_ref));
     EXPECT_LT(e_wave, 0.01);
     EXPECT_LT(std::abs(offset / mean_ref), 0.005);
-  } else {
-    EXPECT_LT(e_l, 0.01);
   }
 }
 
