@@ -10,7 +10,7 @@ namespace rw::particles::perf {
 namespace {
 
 constexpr int kChains = 8;
-constexpr int kIterations = 4096;
+constexpr int kIterations = 1024;
 
 __global__ void fma_kernel(float* out, float a, float b) {
   float acc[kChains];

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 #include "common/error.hpp"
 #include "cpu/particles/reference_biot_savart.hpp"
@@ -240,6 +241,24 @@ TEST_P(EngineParity, AppendRawMatchesHostAppend) {
     EXPECT_EQ(out.tag[100 + i], a.tag[i]);
   }
   e->step(0.01, 0.0, {});
+}
+
+// A particle carried past the distance bound stops the run, and the message says where and when.
+TEST_P(EngineParity, DistanceBoundIsADivergenceError) {
+  ParticleOptions o;
+  o.max_distance_m = 10.0;
+  auto engine = make(o);
+  ParticleArrays a;
+  a.push_back({0.0, 0.0, 0.0}, {0.0, 0.0, 1e-3}, 0.1);
+  engine->append(a.view());
+  engine->step(1.0, 0.0, {5.0, 0.0, 0.0});  // 5 m from the origin: fine
+  try {
+    engine->step(1.0, 1.0, {10.0, 0.0, 0.0});  // 15 m
+    FAIL() << "expected a DivergenceError";
+  } catch (const DivergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("t = 1 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("from the origin"), std::string::npos) << e.what();
+  }
 }
 
 // Asynchronous download returns exactly what is in the engine, after the queued work.

@@ -1,6 +1,8 @@
 // Integrators, the external-field hook and core spreading against closed-form solutions.
 #include <cmath>
+#include <string>
 
+#include "common/error.hpp"
 #include "common/particle_fields.hpp"
 #include "tests/particles/engine_fixture.hpp"
 
@@ -115,6 +117,29 @@ TEST_P(TimeIntegration, ExternalFieldAddsToFreeStream) {
 }
 
 RW_INSTANTIATE_FOR_BACKENDS(TimeIntegration);
+
+// An external field that returns NaN (a broken panel solve, say) stops the step with a
+// DivergenceError naming the non-finite particles. Host pointers: CPU engine only.
+TEST(ExternalFieldGuard, NanFromExternalFieldIsADivergenceError) {
+  struct NanField final : ExternalField {
+    void add_velocity(const ParticleArraysView& p, const MutableVelocityView& out, bool, double,
+                      void*) override {
+      for (std::size_t i = 0; i < p.count; ++i) out.u[i] += std::nanf("");
+    }
+  } field;
+  auto e = make_particle_engine(Backend::cpu);
+  ParticleArrays a;
+  a.push_back({0, 0, 0}, {0, 0, 1e-3}, 0.05);
+  a.push_back({1, 0, 0}, {0, 0, 1e-3}, 0.05);
+  e->append(a.view());
+  e->set_external_field(&field);
+  try {
+    e->step(0.01, 0.0, {});
+    FAIL() << "expected a DivergenceError";
+  } catch (const DivergenceError& err) {
+    EXPECT_NE(std::string(err.what()).find("2 of 2 particles"), std::string::npos) << err.what();
+  }
+}
 
 }  // namespace
 }  // namespace rw::particles::test
