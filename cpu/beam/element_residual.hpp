@@ -55,12 +55,6 @@ template <class S>
 V3<S> v3(const S* p) {
   return {p[0], p[1], p[2]};
 }
-template <class S>
-void put(S* p, const V3<S>& v) {
-  p[0] = v[0];
-  p[1] = v[1];
-  p[2] = v[2];
-}
 
 // Momenta p, h (a components) of the element for the state x (double evaluation).
 template <class S>
