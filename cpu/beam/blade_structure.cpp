@@ -171,6 +171,15 @@ void BladeStructure::set_section_loads(const std::vector<double>& r,
   }
 }
 
+void BladeStructure::set_element_loads(const std::vector<DistributedLoad>& per_element) {
+  const int n = m_system.mesh().n_elements();
+  if (static_cast<int>(per_element.size()) != n)
+    bad("element loads", "per_element",
+        "expected one load per element (" + std::to_string(n) + "), got " +
+            std::to_string(per_element.size()));
+  for (int i = 0; i < n; ++i) m_system.element_load(i) = per_element[i];
+}
+
 NewtonReport BladeStructure::steady(int load_steps) {
   const NewtonReport rep = m_system.solve_steady(load_steps);
   m_system.start_dynamics();

@@ -54,6 +54,9 @@ class BladeStructure {
   void set_section_loads(const std::vector<double>& r, const std::vector<V3<double>>& force,
                          const std::vector<V3<double>>& moment,
                          const std::vector<V3<double>>& offset);
+  // Loads already reduced to the elements (one per element, e.g. by a force- and moment-
+  // preserving transfer): replaces every element's distributed load. InputError on a size mismatch.
+  void set_element_loads(const std::vector<DistributedLoad>& per_element);
 
   // Steady state in the rotating frame under the current loads, pitch and speed (raised over
   // `load_steps`); it becomes the initial condition of the time integration (at rest in a).

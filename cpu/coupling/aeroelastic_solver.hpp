@@ -1,0 +1,108 @@
+#pragma once
+// The closely coupled aeroelastic rotor (DESIGN.md "Data flow", "Coupling"; the paper sec. 2.3):
+// the panel/particle solver and one geometrically exact beam per blade exchange loads and
+// deflections every time step.
+//
+// Step n (time t_n, blade geometry from the beams at t_n):
+//   1. panel solve at t_n: the mesh follows the beams' displacements and rotations, and their
+//      rates enter the non-penetration condition as body velocity; the wake convects to t_n+1;
+//   2. section loads at t_n (lift, drag, quarter-chord moment, free-wake effects included) are
+//      turned into the blade frame, reduced to the beam elements (force and moment preserving)
+//      and scaled by the load ramp;
+//   3. each beam advances one BDF2 step to t_n+1 under them, with the bearing pitch at t_n+1;
+//   4. the beams' states at t_n+1 set the deflections of every spanwise panel node.
+// The loads therefore lead the structure by one step (a staggered scheme, first order in the
+// coupling); the beams start from their steady solution under centrifugal loads.
+//
+// Wake before schedule.wake_start_revolution: particles are released and convected as usual but
+// truncated to an age of one revolution. The ramp and the structural transient need the inflow of
+// the near wake and of the first tip-vortex passage; the older wake of that transient state
+// carries no information about the periodic solution and would only cost time. From the start
+// revolution on the wake grows freely (subject to the case's own pruning).
+//
+// Re-seating. The panel solver keeps its state (time, previous doublet strengths, the near-wake
+// strip) privately and reads the pitch controls once, so a new trim or a restart builds a new
+// solver on a checkpointed state: at the end of step n it is primed by one step at t_n-1 from the
+// wake and deflections kept from there (previous strengths, strip and markers), then given the
+// wake and deflections of t_n. A run re-seats at every trim update and every checkpoint; a
+// restart re-seats on the same data, so it follows the uninterrupted run bitwise.
+#include <memory>
+#include <vector>
+
+#include "common/backend.hpp"
+#include "common/case_model.hpp"
+#include "common/particle_types.hpp"
+#include "cpu/beam/blade_structure.hpp"
+#include "cpu/coupling/blade_mapping.hpp"
+#include "cpu/coupling/checkpoint.hpp"
+#include "cpu/coupling/trim_controller.hpp"
+#include "cpu/panel/rotor_solver.hpp"
+
+namespace rw::coupling {
+
+class AeroelasticSolver {
+ public:
+  AeroelasticSolver(const Case& c, Backend backend);
+
+  // One coupled time step (steps 1-4 above).
+  void advance();
+  // New pitch controls from the next step on (re-seats the panel solver at the current step).
+  void set_controls(const TrimControls& controls);
+  // Re-seats the panel solver on its own current state (what a checkpoint does).
+  void reseat() { rebuild(); }
+
+  int steps() const { return m_steps; }
+  int steps_per_revolution() const { return m_per_rev; }
+  double dt() const { return m_dt; }
+  double time() const { return m_offset + m_aero->time(); }            // s, after the last step
+  double load_time() const { return m_offset + m_aero->load_time(); }  // s, of the last loads
+  double azimuth(int blade) const { return m_aero->azimuth(blade); }   // rad, at load_time()
+  // Load-ramp factor on the beam loads of step n: linear from 0 at t = 0 to 1 after
+  // schedule.load_ramp_revolutions.
+  double ramp_factor(int step) const;
+  bool free_wake_active(int step) const;
+  TrimControls controls() const;
+
+  panel::RotorSolver& aero() { return *m_aero; }
+  const panel::RotorSolver& aero() const { return *m_aero; }
+  const beam::BladeStructure& beam(int blade) const { return m_beams[blade]; }
+  const BladeFrames& frames() const { return m_frames; }
+  // Deflections of blade b's spanwise nodes at time() (what the next panel solve uses).
+  const std::vector<panel::StationDeflection>& deflections(int blade) const { return m_defl[blade]; }
+  TipDeflection tip(int blade) const { return tip_deflection(m_defl[blade].back(), m_frames); }
+  // Beam element loads applied in the last step (after the ramp), per blade.
+  const std::vector<beam::DistributedLoad>& applied_loads(int blade) const { return m_applied[blade]; }
+
+  // Checkpoint of the coupled state at the current step (wake, beam history, deflections,
+  // controls); restore() expects a solver freshly built from the same case.
+  void save(Checkpoint& cp) const;
+  void restore(const Checkpoint& cp);
+
+ private:
+  void set_beam_pitch(int blade, double t);
+  void update_deflections(double t);
+  void rebuild();
+  void seat();  // builds the panel solver from m_seat_prev / m_seat_now at the current step
+  void beam_step(int blade, const std::vector<beam::DistributedLoad>& loads, double pitch);
+  double panel_pitch(int blade, double t, double* rate = nullptr) const;
+
+  Case m_case;
+  Backend m_backend;
+  BladeFrames m_frames;
+  int m_per_rev = 0, m_steps = 0;
+  double m_dt = 0.0, m_offset = 0.0;
+  std::unique_ptr<panel::RotorSolver> m_aero;
+  std::unique_ptr<panel::RotorKinematics> m_kin;  // of the current controls, t from 0
+  std::vector<beam::BladeStructure> m_beams;
+  std::vector<std::vector<panel::StationDeflection>> m_defl, m_defl_prev;
+  std::vector<std::vector<beam::DistributedLoad>> m_applied;
+  particles::ParticleArrays m_wake_prev;  // wake at the start of the last step (for re-seating)
+  // Replay log of the beams: per step and blade, the bearing pitch and 12 load values per
+  // element. Replaying it from the steady start reproduces every beam bitwise (BDF2 history and
+  // Jacobian reuse included) without reaching into the beam's internals.
+  std::vector<double> m_beam_log;
+  particles::ParticleArrays m_seat_prev, m_seat_now;  // the wakes of the last re-seat
+  int m_seat_step = -1;
+};
+
+}  // namespace rw::coupling

@@ -1,0 +1,263 @@
+#include "cpu/coupling/coupled_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "common/csv_writer.hpp"
+#include "common/error.hpp"
+#include "common/units.hpp"
+#include "cpu/acoustics/medium.hpp"
+#include "cpu/acoustics/noise_evaluator.hpp"
+#include "cpu/coupling/acoustic_sources.hpp"
+#include "cpu/coupling/aeroelastic_solver.hpp"
+#include "cpu/coupling/aeroelastic_trim.hpp"
+#include "cpu/coupling/coupled_io.hpp"
+#include "cpu/coupling/periodicity_monitor.hpp"
+
+namespace rw::coupling {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kLoadColumns{
+    "time_s", "azimuth_deg", "blade", "r_over_R", "dL_dr_N_per_m", "dD_dr_N_per_m",
+    "dM_dr_N_m_per_m", "Cn", "Cm", "Cn_M2", "alpha_eff_deg", "Mach"};
+const std::vector<std::string> kRotorColumns{
+    "time_s", "azimuth_deg", "thrust_N", "torque_N_m", "power_W", "CT", "CQ", "CP", "Fx_N",
+    "Fy_N", "Fz_N", "Mx_N_m", "My_N_m", "Mz_N_m", "particles", "load_ramp"};
+const std::vector<std::string> kTipColumns{"time_s", "azimuth_deg", "blade", "flap_m", "lag_m",
+                                           "torsion_deg"};
+const std::vector<std::string> kTrimColumns{
+    "time_s", "iteration", "collective_deg", "cyclic_cos_deg", "cyclic_sin_deg", "thrust_N",
+    "roll_moment_N_m", "pitch_moment_N_m", "scaled_residual"};
+
+// A CSV writer that starts with the rows of an earlier run before time `before_s` (restart).
+io::CsvWriter open_csv(const fs::path& path, const std::vector<std::string>& cols, bool restart,
+                       double before_s) {
+  const std::vector<double> keep =
+      restart ? earlier_rows(path, cols.size(), before_s) : std::vector<double>{};
+  io::CsvWriter w(path.string(), cols);
+  if (!keep.empty()) w.append_rows(keep);
+  return w;
+}
+
+panel::RotorLoads mean_of(const std::vector<panel::RotorLoads>& v) {
+  panel::RotorLoads m;
+  const double n = std::max<std::size_t>(v.size(), 1);
+  for (const panel::RotorLoads& L : v) {
+    m.force += L.force / n;
+    m.moment += L.moment / n;
+    m.thrust += L.thrust / n;
+    m.torque += L.torque / n;
+    m.power += L.power / n;
+    m.ct += L.ct / n;
+  }
+  return m;
+}
+
+void write_noise(const Case& c, const panel::RotorSolver& aero,
+                 const acoustics::SurfaceSourceHistory& h, const fs::path& out_dir,
+                 CoupledRunSummary& sum) {
+  const acoustics::Medium medium{c.operating.density, c.operating.speed_of_sound};
+  // Hub and microphones fixed in the tunnel; for the flight frame the hub flies through still
+  // air against the same relative stream with the microphones carried along.
+  const Vec3 u = aero.kinematics().free_stream();
+  const acoustics::HubMotion motion = c.acoustics.frame == AcousticFrame::wind_tunnel
+                                          ? acoustics::wind_tunnel_frame(u)
+                                          : acoustics::flight_frame(-1.0 * u, true);
+  const acoustics::EmissionSet src = acoustics::surface_emission(h, medium, motion);
+  acoustics::ObserverTimeGrid grid;
+  grid.mode = acoustics::ObserverTimeGrid::Mode::periodic;
+  grid.n_samples = c.acoustics.samples_per_revolution;
+  for (const ObserverGroup& g : c.acoustics.observers) {
+    const acoustics::ObserverSet obs = observers_from_case(g);
+    const acoustics::NoiseResult r = acoustics::evaluate_noise(src, obs, medium, motion, grid);
+    sum.noise.push_back(acoustics::write_noise_group((out_dir / "noise" / g.name).string(), g.name,
+                                                     obs, r, c.rotor.blades, c.rotor.radius,
+                                                     c.outputs.plots));
+  }
+  acoustics::write_summary((out_dir / "noise").string(), sum.noise);
+}
+
+}  // namespace
+
+CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& out_dir,
+                              const ProgressCallback& progress, const fs::path& restart_from) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(out_dir);
+  AeroelasticSolver s(c, backend);
+  const int per_rev = s.steps_per_revolution();
+  const int total = static_cast<int>(std::lround(c.schedule.revolutions * per_rev));
+  const double R = c.rotor.radius, omega = c.operating.omega;
+  const int nb = s.aero().blades();
+  const bool acoustic = c.acoustics.enabled && !c.acoustics.observers.empty();
+  const int cp_every = static_cast<int>(std::lround(c.schedule.checkpoint_every_revolutions));
+  const double chord = c.rotor.stations.chord.empty() ? 1.0 : c.rotor.stations.chord.back();
+  const double q_ref = c.operating.density * std::pow(omega * R, 2) * chord * R;
+
+  CoupledRunSummary sum;
+  PeriodicityMonitor monitor(c.schedule.periodicity_tolerance > 0.0 ? c.schedule.periodicity_tolerance
+                                                                    : 0.0);
+  std::optional<TrimController> trim;
+  if (c.operating.trim) {
+    const TrimTarget& t = *c.operating.trim;
+    trim.emplace(RotorResponse{t.thrust, t.roll_moment, t.pitch_moment},
+                 TrimControls{c.operating.pitch.collective, c.operating.pitch.cyclic_cos,
+                              c.operating.pitch.cyclic_sin},
+                 estimated_trim_jacobian(c), t.tolerance, t.thrust * R);
+  }
+  std::vector<double> signatures, trim_responses;
+  acoustics::SurfaceSourceHistory last_sources;
+
+  const bool restart = !restart_from.empty();
+  if (restart) {
+    const Checkpoint cp = Checkpoint::read(restart_from.string());
+    s.restore(cp);
+    // The controller and the monitor are deterministic: feeding them the recorded revolutions
+    // again restores their state exactly.
+    trim_responses = cp.f64("trim_responses");
+    for (std::size_t k = 0; trim && k + 2 < trim_responses.size(); k += 3)
+      trim->update({trim_responses[k], trim_responses[k + 1], trim_responses[k + 2]});
+    signatures = cp.f64("signatures");
+    const std::size_t len = static_cast<std::size_t>(cp.scalar("signature_length"));
+    for (std::size_t k = 0; len > 0 && k + len <= signatures.size(); k += len)
+      monitor.add_revolution({signatures.begin() + k, signatures.begin() + k + len});
+    last_sources = get_sources(cp);
+    sum.start_step = s.steps();
+  }
+  const double t_restart = s.steps() * s.dt() - 0.5 * s.dt();
+  io::CsvWriter loads = open_csv(out_dir / "loads.csv", kLoadColumns, restart, t_restart);
+  io::CsvWriter rotor = open_csv(out_dir / "rotor.csv", kRotorColumns, restart, t_restart);
+  io::CsvWriter tip = open_csv(out_dir / "tip_deflection.csv", kTipColumns, restart, t_restart);
+  io::CsvWriter trim_csv = open_csv(out_dir / "trim.csv", kTrimColumns, restart, t_restart);
+
+  std::vector<panel::RotorLoads> rev_loads;
+  std::vector<double> sig, flap0, torsion0;
+  std::unique_ptr<SurfaceSourceRecorder> recorder;
+  if (acoustic) recorder = std::make_unique<SurfaceSourceRecorder>(s.aero());
+  int step = s.steps();
+  for (; step < total; ++step) {
+    std::vector<TipDeflection> tips(nb);
+    for (int b = 0; b < nb; ++b) tips[b] = s.tip(b);  // at t_n, what this step's mesh uses
+    s.advance();
+    const panel::RotorSolver& a = s.aero();
+    const panel::RotorLoads L = a.rotor_loads();
+    const double t = s.load_time();
+    rev_loads.push_back(L);
+    rotor.append_row({t, to_deg(std::fmod(a.azimuth(0), 2.0 * pi)), L.thrust, L.torque, L.power,
+                      L.ct, L.cq, L.cp, L.force.x, L.force.y, L.force.z, L.moment.x, L.moment.y,
+                      L.moment.z, static_cast<double>(s.aero().wake()->count()),
+                      s.ramp_factor(step)});
+    std::vector<double> rows, tip_rows;
+    for (int b = 0; b < nb; ++b) {
+      const double psib = to_deg(std::fmod(a.azimuth(b), 2.0 * pi));
+      for (const panel::SectionLoad& q : a.section_loads(b))
+        rows.insert(rows.end(), {t, psib, double(b), q.r / R, q.dL_dr, q.dD_dr, q.dM_dr, q.cn,
+                                 q.cm, q.cn_m2, to_deg(q.alpha_eff), q.mach});
+      tip_rows.insert(tip_rows.end(), {t, psib, double(b), tips[b].flap_m, tips[b].lag_m,
+                                       to_deg(tips[b].torsion_rad)});
+    }
+    if (c.outputs.loads_every_steps > 0 && step % c.outputs.loads_every_steps == 0)
+      loads.append_rows(rows);
+    tip.append_rows(tip_rows);
+    // Signature of blade 0 at this azimuth: normal force per q_tip c R, tip flap and lag in
+    // chords, tip torsion in rad (all of order 0.01 ... 1, so no part drowns the others).
+    double fz = 0.0;
+    for (const panel::SectionLoad& q : a.section_loads(0)) fz += q.force.z * q.width;
+    sig.insert(sig.end(), {fz / q_ref, tips[0].flap_m / chord, tips[0].lag_m / chord,
+                           tips[0].torsion_rad});
+    flap0.push_back(tips[0].flap_m);
+    torsion0.push_back(tips[0].torsion_rad);
+    if (recorder) recorder->record(a);
+    if (progress) progress(panel::RunProgress{step + 1, total, t, a.azimuth(0), L.ct, s.aero().wake()->count()});
+    if ((step + 1) % per_rev != 0) continue;
+
+    // End of a revolution: periodicity, trim, acoustic sources, checkpoint.
+    const int rev = (step + 1) / per_rev;
+    monitor.add_revolution(sig);
+    signatures.insert(signatures.end(), sig.begin(), sig.end());
+    const std::size_t sig_len = sig.size();
+    const panel::RotorLoads mean = mean_of(rev_loads);
+    sum.ct = mean.ct;
+    sum.thrust_N = mean.thrust;
+    sum.torque_N_m = mean.torque;
+    sum.power_W = mean.power;
+    for (int i = 0; i < 3; ++i) {
+      sum.hub_force_N[i] = mean.force[i];
+      sum.hub_moment_N_m[i] = mean.moment[i];
+    }
+    const auto [fmin, fmax] = std::minmax_element(flap0.begin(), flap0.end());
+    sum.tip_flap_p2p_m = *fmax - *fmin;
+    sum.tip_flap_mean_m = 0.0;
+    sum.tip_torsion_mean_rad = 0.0;
+    for (std::size_t k = 0; k < flap0.size(); ++k) {
+      sum.tip_flap_mean_m += flap0[k] / flap0.size();
+      sum.tip_torsion_mean_rad += torsion0[k] / flap0.size();
+    }
+    if (recorder) {
+      // Source times in run time (the panel solver's clock restarts at each re-seat).
+      last_sources = recorder->last_period(per_rev);
+      const double shift = s.load_time() - a.load_time();
+      for (auto& f : last_sources.frames) f.tau_s += shift;
+    }
+    rev_loads.clear();
+    sig.clear();
+    flap0.clear();
+    torsion0.clear();
+
+    const bool ramp_done = s.ramp_factor(step + 1) >= 1.0;
+    bool reseated = false;
+    if (trim && ramp_done && !trim->converged() &&
+        static_cast<int>(trim->history().size()) < c.operating.trim->max_iterations) {
+      const RotorResponse resp = response_of(mean);
+      const TrimControls next = trim->update(resp);
+      trim_responses.insert(trim_responses.end(), {resp.thrust, resp.roll_moment, resp.pitch_moment});
+      const TrimRecord& rec = trim->history().back();
+      trim_csv.append_row({t, double(rec.iteration), to_deg(rec.controls.collective),
+                           to_deg(rec.controls.cyclic_cos), to_deg(rec.controls.cyclic_sin),
+                           resp.thrust, resp.roll_moment, resp.pitch_moment, rec.residual});
+      if (!trim->converged()) {
+        s.set_controls(next);
+        reseated = true;
+      }
+    }
+    const bool done = step + 1 >= total;
+    const bool stop = c.schedule.periodicity_tolerance > 0.0 && monitor.periodic() && ramp_done &&
+                      s.free_wake_active(step) && (!trim || trim->converged());
+    if (cp_every > 0 && rev % cp_every == 0 && !done && !stop) {
+      if (!reseated) s.reseat();
+      Checkpoint cp;
+      s.save(cp);
+      cp.put("trim_responses", std::span<const double>(trim_responses));
+      cp.put("signatures", std::span<const double>(signatures));
+      cp.put("signature_length", static_cast<double>(sig_len));
+      if (acoustic) put_sources(cp, last_sources);
+      cp.write((out_dir / "checkpoint.rwcp").string());
+    }
+    if (recorder) recorder = std::make_unique<SurfaceSourceRecorder>(s.aero());
+    if (stop) {
+      sum.periodic = true;
+      ++step;
+      break;
+    }
+  }
+  sum.periodicity_changes = monitor.changes();
+  sum.periodic = sum.periodic || monitor.periodic();
+  if (trim) {
+    sum.trimmed = trim->converged();
+    sum.trim_history = trim->history();
+  }
+  sum.controls = s.controls();
+  sum.steps = step;
+  sum.revolutions = static_cast<double>(step) / per_rev;
+  sum.particles = s.aero().wake()->count();
+  if (acoustic && last_sources.frames.size() == static_cast<std::size_t>(per_rev))
+    write_noise(c, s.aero(), last_sources, out_dir, sum);
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sum;
+}
+
+}  // namespace rw::coupling

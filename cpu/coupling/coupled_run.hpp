@@ -1,0 +1,52 @@
+#pragma once
+// Driver of an aeroelastic (coupled) run: the AeroelasticSolver through the case's schedule
+// (load ramp, structural transient, free wake, periodicity, trim, checkpoints) and the noise of
+// the last revolution. Writes into out_dir:
+//   loads.csv           section loads per output step, blade and station (as the rigid driver)
+//   rotor.csv           rotor totals per step
+//   tip_deflection.csv  tip flap (up), lag (towards rotation) and elastic torsion (nose up) per
+//                       step and blade
+//   trim.csv            trim history: controls flown each trim revolution and the response
+//   checkpoint.rwcp     the last checkpoint (every schedule.checkpoint_every_revolutions)
+//   noise/<group>/, noise/summary.json   when case.acoustics.enabled
+// A restart (restart_from = a checkpoint file) continues the run from it; rows written before
+// the checkpoint are carried over from out_dir's files, so the outputs read as one run.
+#include <filesystem>
+#include <vector>
+
+#include "common/backend.hpp"
+#include "common/case_model.hpp"
+#include "cpu/acoustics/noise_output.hpp"
+#include "cpu/coupling/trim_controller.hpp"
+#include "cpu/panel/run_rigid.hpp"
+
+namespace rw::coupling {
+
+using ProgressCallback = panel::ProgressCallback;
+
+struct CoupledRunSummary {
+  // Means over the last revolution.
+  double ct = 0.0, thrust_N = 0.0, torque_N_m = 0.0, power_W = 0.0;
+  double hub_force_N[3] = {0, 0, 0}, hub_moment_N_m[3] = {0, 0, 0};
+  // Blade 0 tip: mean and peak-to-peak flap (m) and torsion (rad) over the last revolution.
+  double tip_flap_mean_m = 0.0, tip_flap_p2p_m = 0.0, tip_torsion_mean_rad = 0.0;
+  // Periodicity: relative change of the revolution signature (loads and deflections at fixed
+  // azimuths) per revolution from the second on; periodic when the tolerance was met.
+  std::vector<double> periodicity_changes;
+  bool periodic = false;
+  // Trim.
+  bool trimmed = false;
+  std::vector<TrimRecord> trim_history;
+  TrimControls controls;
+  int steps = 0, start_step = 0;  // start_step > 0 after a restart
+  double revolutions = 0.0;
+  std::size_t particles = 0;
+  std::vector<acoustics::NoiseSummary> noise;
+  double wall_s = 0.0;
+};
+
+CoupledRunSummary run_coupled(const Case& c, Backend backend, const std::filesystem::path& out_dir,
+                              const ProgressCallback& progress = {},
+                              const std::filesystem::path& restart_from = {});
+
+}  // namespace rw::coupling
