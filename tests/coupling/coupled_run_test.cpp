@@ -1,0 +1,143 @@
+// The coupled solver on a reduced HART II case (2 blades, 4 x 6 panels, 20 deg steps, 5 beam
+// elements): schedule, periodicity, outputs, static consistency and restart.
+#include "cpu/coupling/coupled_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "common/case_reader.hpp"
+#include "common/units.hpp"
+#include "cpu/coupling/aeroelastic_solver.hpp"
+#include "cpu/coupling/coupled_io.hpp"
+
+namespace rw::coupling {
+namespace {
+
+namespace fs = std::filesystem;
+
+Case reduced_hart2(double revolutions) {
+  Case c = read_case(std::string(RW_SOURCE_DIR) + "/cases/hart2_baseline.yaml").data;
+  c.rotor.blades = 2;
+  c.discretisation.chordwise_panels = 4;
+  c.discretisation.spanwise_panels = 6;
+  c.discretisation.azimuth_step = to_rad(20.0);
+  c.discretisation.beam_elements = 5;
+  c.schedule.revolutions = revolutions;
+  c.schedule.load_ramp_revolutions = 1.0;
+  c.schedule.wake_start_revolution = 2.0;
+  c.schedule.periodicity_tolerance = 0.0;  // run every revolution: the test reads the changes
+  c.schedule.checkpoint_every_revolutions = 1.0;
+  c.operating.trim->thrust = 1650.0;  // half the rotor: half the thrust
+  c.acoustics.samples_per_revolution = 64;
+  c.acoustics.observers.resize(1);
+  c.acoustics.observers[0].count_u = 3;
+  c.acoustics.observers[0].count_v = 2;
+  c.outputs.plots = false;
+  return c;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("rw_coupled_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::size_t columns_of(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  return static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+}
+
+std::vector<double> all_rows(const fs::path& csv) {
+  return earlier_rows(csv, columns_of(csv), 1e300);
+}
+
+TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
+  const Case c = reduced_hart2(4.0);
+  const fs::path out = fresh_dir("full");
+  const CoupledRunSummary s = run_coupled(c, Backend::cpu, out);
+  EXPECT_EQ(s.steps, 72);
+  // Loads ramped linearly over the first revolution (18 steps), then full.
+  const std::vector<double> rot = all_rows(out / "rotor.csv");
+  const std::size_t nc = columns_of(out / "rotor.csv");
+  ASSERT_EQ(rot.size(), 72 * nc);
+  EXPECT_DOUBLE_EQ(rot[nc - 1], 0.0);
+  EXPECT_NEAR(rot[9 * nc + nc - 1], 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(rot[30 * nc + nc - 1], 1.0);
+  // Periodicity: the change per revolution falls.
+  ASSERT_EQ(s.periodicity_changes.size(), 3u);
+  EXPECT_LT(s.periodicity_changes.back(), s.periodicity_changes.front());
+  EXPECT_LT(s.periodicity_changes.back(), 0.1);
+  // Outputs: every file, rows for every step and blade, finite numbers.
+  EXPECT_EQ(all_rows(out / "tip_deflection.csv").size(), 72u * 2 * 6);
+  EXPECT_EQ(all_rows(out / "loads.csv").size(), 72u * 2 * 6 * 12);
+  EXPECT_GE(all_rows(out / "trim.csv").size(), 9u);
+  EXPECT_TRUE(fs::exists(out / "checkpoint.rwcp"));
+  EXPECT_TRUE(fs::exists(out / "noise" / "summary.json"));
+  ASSERT_EQ(s.noise.size(), 1u);
+  EXPECT_GT(s.noise[0].max_oaspl_db, 40.0);
+  EXPECT_GT(s.thrust_N, 300.0);
+  // Thrust bends the tip up by millimetres to centimetres (flap stiffness 190 N m^2).
+  EXPECT_GT(s.tip_flap_mean_m, 1e-3);
+  EXPECT_LT(s.tip_flap_mean_m, 0.2);
+  std::printf("[ info ] thrust %.1f N, tip flap mean %.4f m p2p %.4f m, torsion %.3f deg, "
+              "changes %.3g %.3g %.3g, particles %zu, %.1f s\n",
+              s.thrust_N, s.tip_flap_mean_m, s.tip_flap_p2p_m, to_deg(s.tip_torsion_mean_rad),
+              s.periodicity_changes[0], s.periodicity_changes[1], s.periodicity_changes[2],
+              s.particles, s.wall_s);
+}
+
+// A run stopped after its checkpoint at revolution 2 and restarted from it ends where the
+// uninterrupted run ends, bitwise: loads, deflections and trim.
+TEST(CoupledRun, RestartReproducesTheUninterruptedRun) {
+  const Case c = reduced_hart2(3.0);
+  const fs::path full = fresh_dir("ref"), part = fresh_dir("part");
+  run_coupled(c, Backend::cpu, full);
+  // Two revolutions with a checkpoint after the first; the restart continues from it.
+  Case one = c;
+  one.schedule.revolutions = 2.0;
+  run_coupled(one, Backend::cpu, part);
+  const fs::path cp = part / "cp1.rwcp";
+  fs::copy_file(part / "checkpoint.rwcp", cp);
+  const CoupledRunSummary r = run_coupled(c, Backend::cpu, part, {}, cp);
+  EXPECT_EQ(r.start_step, 18);
+  for (const char* f : {"rotor.csv", "tip_deflection.csv", "loads.csv", "trim.csv"}) {
+    const std::vector<double> a = all_rows(full / f), b = all_rows(part / f);
+    ASSERT_EQ(a.size(), b.size()) << f;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+    EXPECT_EQ(worst, 0.0) << f;
+  }
+}
+
+// Hover, no cyclic, no trim: after the transient the tip flap of the coupled solution equals the
+// beam's own steady solution under the loads the coupling last applied.
+TEST(CoupledRun, HoverTipFlapMatchesTheBeamsStaticSolution) {
+  Case c = reduced_hart2(3.0);
+  c.operating.free_stream = 0.0;
+  c.operating.shaft_angle = 0.0;
+  c.operating.pitch = PitchControl{to_rad(6.0), 0.0, 0.0, {}};
+  c.operating.trim.reset();
+  c.acoustics.enabled = false;
+  AeroelasticSolver s(c, Backend::cpu);
+  while (s.steps() < 54) s.advance();
+  const double coupled = s.tip(0).flap_m;
+  beam::BeamModel m = beam_model(c);
+  m.pitch = s.frames().beam_angle(to_rad(6.0));
+  beam::BladeStructure beam(m);
+  beam.set_element_loads(s.applied_loads(0));
+  beam.steady(4);
+  const double stat = tip_deflection(station_deflection(beam, s.frames(), c.rotor.radius,
+                                                        to_rad(6.0), 0.0),
+                                     s.frames()).flap_m;
+  std::printf("[ info ] hover tip flap: coupled %.5f m, beam static %.5f m\n", coupled, stat);
+  EXPECT_GT(stat, 1e-3);
+  EXPECT_NEAR(coupled, stat, 0.05 * std::abs(stat));
+}
+
+}  // namespace
+}  // namespace rw::coupling
