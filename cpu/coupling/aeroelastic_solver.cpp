@@ -65,8 +65,11 @@ void unflatten(const std::vector<double>& v, std::vector<std::vector<panel::Stat
 
 }  // namespace
 
-AeroelasticSolver::AeroelasticSolver(const Case& c, Backend backend)
-    : m_case(c), m_backend(backend), m_frames{c.rotor.clockwise ? -1 : 1, c.rotor.precone} {
+AeroelasticSolver::AeroelasticSolver(const Case& c, Backend backend, double lag_damping_ratio)
+    : m_case(c),
+      m_backend(backend),
+      m_frames{c.rotor.clockwise ? -1 : 1, c.rotor.precone},
+      m_lag_damping(lag_damping_ratio) {
   if (!(c.operating.omega > 0.0) || !(c.discretisation.azimuth_step > 0.0))
     throw InputError("coupled run: needs omega > 0 and an azimuth step > 0");
   m_per_rev = static_cast<int>(std::lround(2.0 * pi / c.discretisation.azimuth_step));
@@ -82,6 +85,12 @@ AeroelasticSolver::AeroelasticSolver(const Case& c, Backend backend)
     // raised in a few load steps for the geometric nonlinearity.
     m_beams[b].steady(4);
   }
+  if (m_lag_damping > 0.0)
+    for (const beam::BeamMode& mode : m_beams.front().modes(6))
+      if (mode.lag_share > 0.5 && mode.frequency > 0.0) {
+        m_lag_omega = mode.frequency;
+        break;
+      }
   m_defl.assign(nb, {});
   m_applied.assign(nb, {});
   update_deflections(0.0);
@@ -125,6 +134,18 @@ TrimControls AeroelasticSolver::controls() const {
   return {p.collective, p.cyclic_cos, p.cyclic_sin};
 }
 
+void AeroelasticSolver::add_lag_damping(int blade, std::vector<beam::DistributedLoad>& loads) const {
+  if (!(m_lag_omega > 0.0)) return;
+  const beam::BladeStructure& bs = m_beams[blade];
+  const auto& mesh = bs.system().mesh();
+  for (int i = 0; i < mesh.n_elements(); ++i) {
+    const double r = bs.root_radius() + 0.5 * (mesh.node_arc[i] + mesh.node_arc[i + 1]);
+    // Lag is motion along y_a, the direction of blade motion (chordwise b2 up to pitch and cone).
+    loads[i].force_dead[1] -=
+        2.0 * m_lag_damping * m_lag_omega * mesh.elements[i].section.mass * bs.velocity(r)[1];
+  }
+}
+
 void AeroelasticSolver::beam_step(int blade, const std::vector<beam::DistributedLoad>& loads,
                                   double pitch) {
   m_beam_log.push_back(pitch);
@@ -154,6 +175,7 @@ void AeroelasticSolver::advance() {
                                          m_aero->kinematics(), m_aero->azimuth(b), m_beams[b],
                                          m_frames);
     m_applied[b] = element_loads(strips, m_beams[b], m_frames, ramp_factor(n));
+    add_lag_damping(b, m_applied[b]);
     beam_step(b, m_applied[b], m_frames.beam_angle(panel_pitch(b, t + m_dt)));
   }
   update_deflections(t + m_dt);

@@ -20,6 +20,13 @@
 // carries no information about the periodic solution and would only cost time. From the start
 // revolution on the wake grows freely (subject to the case's own pruning).
 //
+// Lag damping. The beam has no structural damping and the aerodynamic damping of lag is weak,
+// so the first lag mode (about 0.7/rev on a soft-in-plane hingeless blade) would ring through the
+// whole schedule and no revolution would repeat the last. Real blades carry 1-3 % of critical
+// structural damping in lag; the coupling adds an equivalent viscous lag force per unit length,
+// -2 zeta omega_lag m v_lag (zeta = lag_damping_ratio, omega_lag the lowest lag-dominated rotating
+// frequency of the beam at its steady state), from the velocity at the start of the step.
+//
 // Re-seating. The panel solver keeps its state (time, previous doublet strengths, the near-wake
 // strip) privately and reads the pitch controls once, so a new trim or a restart builds a new
 // solver on a checkpointed state: at the end of step n it is primed by one step at t_n-1 from the
@@ -42,7 +49,8 @@ namespace rw::coupling {
 
 class AeroelasticSolver {
  public:
-  AeroelasticSolver(const Case& c, Backend backend);
+  // lag_damping_ratio: fraction of critical (see above); 0 switches the lag damping off.
+  AeroelasticSolver(const Case& c, Backend backend, double lag_damping_ratio = 0.02);
 
   // One coupled time step (steps 1-4 above).
   void advance();
@@ -62,6 +70,7 @@ class AeroelasticSolver {
   double ramp_factor(int step) const;
   bool free_wake_active(int step) const;
   TrimControls controls() const;
+  double lag_frequency() const { return m_lag_omega; }  // rad/s, 0 with no damping
 
   panel::RotorSolver& aero() { return *m_aero; }
   const panel::RotorSolver& aero() const { return *m_aero; }
@@ -83,6 +92,7 @@ class AeroelasticSolver {
   void update_deflections(double t);
   void rebuild();
   void seat();  // builds the panel solver from m_seat_prev / m_seat_now at the current step
+  void add_lag_damping(int blade, std::vector<beam::DistributedLoad>& loads) const;
   void beam_step(int blade, const std::vector<beam::DistributedLoad>& loads, double pitch);
   double panel_pitch(int blade, double t, double* rate = nullptr) const;
 
@@ -91,6 +101,7 @@ class AeroelasticSolver {
   BladeFrames m_frames;
   int m_per_rev = 0, m_steps = 0;
   double m_dt = 0.0, m_offset = 0.0;
+  double m_lag_damping = 0.0, m_lag_omega = 0.0;
   std::unique_ptr<panel::RotorSolver> m_aero;
   std::unique_ptr<panel::RotorKinematics> m_kin;  // of the current controls, t from 0
   std::vector<beam::BladeStructure> m_beams;
