@@ -94,7 +94,8 @@ AeroelasticSolver::AeroelasticSolver(const Case& c, Backend backend, double lag_
   m_defl.assign(nb, {});
   m_applied.assign(nb, {});
   update_deflections(0.0);
-  m_defl_prev = m_defl;
+  if (m_per_rev < kPrimeSteps + 1)
+    throw InputError("coupled run: need at least 4 azimuth steps per revolution");
 }
 
 double AeroelasticSolver::panel_pitch(int blade, double t, double* rate) const {
@@ -159,14 +160,17 @@ void AeroelasticSolver::beam_step(int blade, const std::vector<beam::Distributed
 
 void AeroelasticSolver::advance() {
   const int n = m_steps;
-  // The state a re-seat at the end of this step primes from: the wake (run-time birth times)
-  // and the deflections at t_n. Kept only where a re-seat can follow (revolution ends).
-  const bool keep = (n + 1) % m_per_rev == 0;
-  if (keep) {
+  // The states a re-seat at the end of this revolution primes from (the last kPrimeSteps steps).
+  const int to_end = m_per_rev - 1 - n % m_per_rev;
+  if (to_end == kPrimeSteps - 1) {
+    m_keep_wake.clear();
+    m_keep_defl.clear();
+  }
+  if (to_end < kPrimeSteps) {
     particles::ParticleArrays w;
     m_aero->wake()->download(w);
-    m_wake_prev = shifted(w, m_offset);
-    m_defl_prev = m_defl;
+    m_keep_wake.push_back(shifted(w, m_offset));
+    m_keep_defl.push_back(m_defl);
   }
   m_aero->advance();
   const double t = load_time();
@@ -181,7 +185,9 @@ void AeroelasticSolver::advance() {
   update_deflections(t + m_dt);
   if (!free_wake_active(n) && m_aero->wake()->count() > 0) {
     particles::PruneCriteria pc;
-    pc.max_age_s = m_per_rev * m_dt;  // one revolution (see the header)
+    // One revolution (see the header); batches are released at whole steps, so the limit sits
+    // half a step off them, out of reach of the rounding of single-precision birth times.
+    pc.max_age_s = (m_per_rev + 0.5) * m_dt;
     m_aero->wake()->prune(pc, m_aero->time());
   }
   ++m_steps;
@@ -201,25 +207,28 @@ void AeroelasticSolver::rebuild() {
     throw Error("coupled solver: re-seating is possible at the end of a revolution only");
   particles::ParticleArrays now;
   m_aero->wake()->download(now);
-  m_seat_now = shifted(now, m_offset);
-  m_seat_prev = m_wake_prev;
+  m_seat_wake = m_keep_wake;
+  m_seat_wake.push_back(shifted(now, m_offset));
+  m_seat_defl = m_keep_defl;
+  m_seat_defl.push_back(m_defl);
   seat();
 }
 
 void AeroelasticSolver::seat() {
-  const double offset = (m_steps - 1) * m_dt;
+  if (m_seat_wake.size() != kPrimeSteps + 1 || m_seat_defl.size() != kPrimeSteps + 1)
+    throw Error("coupled solver: re-seat data incomplete");
+  const double offset = (m_steps - kPrimeSteps) * m_dt;
   panel::SolverOptions o;
   o.time_step = m_dt;
   o.initial_azimuth = m_kin->omega() * offset;
   auto s = std::make_unique<panel::RotorSolver>(m_case, m_backend, o);
-  if (m_seat_prev.size() > 0) s->wake()->append(shifted(m_seat_prev, -offset).view());
-  for (int b = 0; b < s->blades(); ++b) s->set_deflections(b, m_defl_prev[b]);
-  // Priming step at t_n-1: previous strengths, near-wake strip and markers as the old solver had
-  // them (up to the one release of the strip before, which the primed solve does not see).
-  s->advance();
-  s->wake()->clear();
-  if (m_seat_now.size() > 0) s->wake()->append(shifted(m_seat_now, -offset).view());
-  for (int b = 0; b < s->blades(); ++b) s->set_deflections(b, m_defl[b]);
+  for (int k = 0; k <= kPrimeSteps; ++k) {
+    s->wake()->clear();
+    const particles::ParticleArrays w = shifted(m_seat_wake[k], -offset);
+    if (w.size() > 0) s->wake()->append(w.view());
+    for (int b = 0; b < s->blades(); ++b) s->set_deflections(b, m_seat_defl[k][b]);
+    if (k < kPrimeSteps) s->advance();  // priming (see the header)
+  }
   m_aero = std::move(s);
   m_offset = offset;
   m_seat_step = m_steps;
@@ -233,11 +242,11 @@ void AeroelasticSolver::save(Checkpoint& cp) const {
   const std::vector<double> uv{u.collective, u.cyclic_cos, u.cyclic_sin};
   cp.put("controls", std::span<const double>(uv));
   cp.put("beam_log", std::span<const double>(m_beam_log));
-  const std::vector<double> d = flatten(m_defl), dp = flatten(m_defl_prev);
-  cp.put("deflections", std::span<const double>(d));
-  cp.put("deflections_prev", std::span<const double>(dp));
-  put_particles(cp, "wake", m_seat_now);
-  put_particles(cp, "wake_prev", m_seat_prev);
+  for (int k = 0; k <= kPrimeSteps; ++k) {
+    const std::vector<double> d = flatten(m_seat_defl[k]);
+    cp.put("deflections." + std::to_string(k), std::span<const double>(d));
+    put_particles(cp, "wake." + std::to_string(k), m_seat_wake[k]);
+  }
 }
 
 void AeroelasticSolver::restore(const Checkpoint& cp) {
@@ -267,11 +276,13 @@ void AeroelasticSolver::restore(const Checkpoint& cp) {
       m_applied[b] = loads;
     }
   m_steps = steps;
-  unflatten(cp.f64("deflections"), m_defl);
-  unflatten(cp.f64("deflections_prev"), m_defl_prev);
-  m_seat_now = get_particles(cp, "wake");
-  m_seat_prev = get_particles(cp, "wake_prev");
-  m_wake_prev = m_seat_prev;
+  m_seat_wake.assign(kPrimeSteps + 1, {});
+  m_seat_defl.assign(kPrimeSteps + 1, m_defl);
+  for (int k = 0; k <= kPrimeSteps; ++k) {
+    unflatten(cp.f64("deflections." + std::to_string(k)), m_seat_defl[k]);
+    m_seat_wake[k] = get_particles(cp, "wake." + std::to_string(k));
+  }
+  m_defl = m_seat_defl.back();
   seat();
 }
 

@@ -28,11 +28,15 @@
 // frequency of the beam at its steady state), from the velocity at the start of the step.
 //
 // Re-seating. The panel solver keeps its state (time, previous doublet strengths, the near-wake
-// strip) privately and reads the pitch controls once, so a new trim or a restart builds a new
-// solver on a checkpointed state: at the end of step n it is primed by one step at t_n-1 from the
-// wake and deflections kept from there (previous strengths, strip and markers), then given the
-// wake and deflections of t_n. A run re-seats at every trim update and every checkpoint; a
-// restart re-seats on the same data, so it follows the uninterrupted run bitwise.
+// strip, the pending shed line) privately and reads the pitch controls once, so a new trim or a
+// restart builds a new solver on a kept state: at the end of step n it is primed by kPrimeSteps
+// steps from t_n-3 on, each from the wake and deflections kept at that step, then given the wake
+// and deflections of t_n. The first priming step only places markers; the first release sheds
+// the whole bound circulation (no pending line yet) and its particles are discarded; the third
+// step releases against a pending line and solves the strengths of t_n-1, so the first real step
+// sees previous strengths, strip, markers and pending line close to the old solver's. A run
+// re-seats at every trim update and every checkpoint; a restart re-seats on the same data, so it
+// follows the uninterrupted run bitwise (what re-seating itself perturbs is measured in the tests).
 #include <memory>
 #include <vector>
 
@@ -91,7 +95,7 @@ class AeroelasticSolver {
   void set_beam_pitch(int blade, double t);
   void update_deflections(double t);
   void rebuild();
-  void seat();  // builds the panel solver from m_seat_prev / m_seat_now at the current step
+  void seat();  // builds the panel solver from m_seat_wake / m_seat_defl at the current step
   void add_lag_damping(int blade, std::vector<beam::DistributedLoad>& loads) const;
   void beam_step(int blade, const std::vector<beam::DistributedLoad>& loads, double pitch);
   double panel_pitch(int blade, double t, double* rate = nullptr) const;
@@ -105,14 +109,21 @@ class AeroelasticSolver {
   std::unique_ptr<panel::RotorSolver> m_aero;
   std::unique_ptr<panel::RotorKinematics> m_kin;  // of the current controls, t from 0
   std::vector<beam::BladeStructure> m_beams;
-  std::vector<std::vector<panel::StationDeflection>> m_defl, m_defl_prev;
+  using Deflections = std::vector<std::vector<panel::StationDeflection>>;
+  static constexpr int kPrimeSteps = 3;
+  Deflections m_defl;
   std::vector<std::vector<beam::DistributedLoad>> m_applied;
-  particles::ParticleArrays m_wake_prev;  // wake at the start of the last step (for re-seating)
+  // Wake (run-time birth times) and deflections at the start of the last kPrimeSteps steps of a
+  // revolution, oldest first: what a re-seat primes from.
+  std::vector<particles::ParticleArrays> m_keep_wake;
+  std::vector<Deflections> m_keep_defl;
   // Replay log of the beams: per step and blade, the bearing pitch and 12 load values per
   // element. Replaying it from the steady start reproduces every beam bitwise (BDF2 history and
   // Jacobian reuse included) without reaching into the beam's internals.
   std::vector<double> m_beam_log;
-  particles::ParticleArrays m_seat_prev, m_seat_now;  // the wakes of the last re-seat
+  // The data of the last re-seat: kPrimeSteps + 1 wakes and deflections, the last of t_n.
+  std::vector<particles::ParticleArrays> m_seat_wake;
+  std::vector<Deflections> m_seat_defl;
   int m_seat_step = -1;
 };
 

@@ -146,3 +146,34 @@ TEST(CoupledRun, HoverTipFlapMatchesTheBeamsStaticSolution) {
 
 }  // namespace
 }  // namespace rw::coupling
+
+namespace rw::coupling {
+namespace {
+
+// Re-seating the panel solver (checkpoint, trim) primes it by one step from the kept state; what
+// that priming cannot restore (the last near-wake release seen by the primed solve) perturbs the
+// loads a little and briefly. Measured against a run that never re-seats.
+TEST(CoupledRun, ReseatPerturbsTheLoadsOnlySlightly) {
+  Case c = reduced_hart2(2.0);
+  c.operating.trim.reset();
+  c.acoustics.enabled = false;
+  const fs::path a = fresh_dir("seat"), b = fresh_dir("noseat");
+  run_coupled(c, Backend::cpu, a);
+  c.schedule.checkpoint_every_revolutions = 0.0;
+  run_coupled(c, Backend::cpu, b);
+  const std::vector<double> ra = all_rows(a / "rotor.csv"), rb = all_rows(b / "rotor.csv");
+  const std::size_t nc = columns_of(a / "rotor.csv");
+  ASSERT_EQ(ra.size(), rb.size());
+  double worst = 0.0, mean = 0.0;
+  for (std::size_t k = 18; k < 36; ++k) {
+    worst = std::max(worst, std::abs(ra[k * nc + 2] - rb[k * nc + 2]));
+    mean += rb[k * nc + 2] / 18.0;
+  }
+  for (std::size_t k = 0; k < 18; ++k) EXPECT_EQ(ra[k * nc + 2], rb[k * nc + 2]);
+  std::printf("[ info ] re-seat: largest thrust change over the next revolution %.3g N of %.1f N\n",
+              worst, mean);
+  EXPECT_LT(worst, 0.015 * mean);  // measured 0.9 %, on the first step after it, decaying
+}
+
+}  // namespace
+}  // namespace rw::coupling
