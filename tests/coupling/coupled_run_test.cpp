@@ -101,7 +101,7 @@ TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
 TEST(CoupledRun, RestartReproducesTheUninterruptedRun) {
   const Case c = reduced_hart2(3.0);
   const fs::path full = fresh_dir("ref"), part = fresh_dir("part");
-  run_coupled(c, Backend::cpu, full);
+  const CoupledRunSummary whole = run_coupled(c, Backend::cpu, full);
   // Two revolutions with a checkpoint after the first; the restart continues from it.
   Case one = c;
   one.schedule.revolutions = 2.0;
@@ -110,6 +110,9 @@ TEST(CoupledRun, RestartReproducesTheUninterruptedRun) {
   fs::copy_file(part / "checkpoint.rwcp", cp);
   const CoupledRunSummary r = run_coupled(c, Backend::cpu, part, {}, cp);
   EXPECT_EQ(r.start_step, 18);
+  ASSERT_EQ(r.noise.size(), 1u);
+  EXPECT_EQ(r.noise[0].max_oaspl_db, whole.noise[0].max_oaspl_db);
+  EXPECT_EQ(r.trim_history.size(), whole.trim_history.size());
   for (const char* f : {"rotor.csv", "tip_deflection.csv", "loads.csv", "trim.csv"}) {
     const std::vector<double> a = all_rows(full / f), b = all_rows(part / f);
     ASSERT_EQ(a.size(), b.size()) << f;
@@ -173,6 +176,30 @@ TEST(CoupledRun, ReseatPerturbsTheLoadsOnlySlightly) {
   std::printf("[ info ] re-seat: largest thrust change over the next revolution %.3g N of %.1f N\n",
               worst, mean);
   EXPECT_LT(worst, 0.015 * mean);  // measured 0.9 %, on the first step after it, decaying
+}
+
+}  // namespace
+}  // namespace rw::coupling
+
+namespace rw::coupling {
+namespace {
+
+// The full HART II case's inputs (4 blades, 10 x 30 panels, 20 beam elements, 1 deg steps) set
+// up the coupled solver and take its first steps.
+TEST(CoupledRun, FullHart2CaseStarts) {
+  const Case c = read_case(std::string(RW_SOURCE_DIR) + "/cases/hart2_baseline.yaml").data;
+  AeroelasticSolver s(c, Backend::cpu);
+  for (const auto& m : s.beam(0).modes(6))
+    std::printf("[ info ] mode %.3f/rev flap %.2f lag %.2f torsion %.2f\n",
+                m.frequency / c.operating.omega, m.flap_share, m.lag_share, m.torsion_share);
+  EXPECT_EQ(s.steps_per_revolution(), 360);
+  // Soft in plane: the first lag mode lies below 1.5/rev (1.15/rev with the Table 2 data).
+  EXPECT_GT(s.lag_frequency(), 0.5 * c.operating.omega);
+  EXPECT_LT(s.lag_frequency(), 1.5 * c.operating.omega);
+  for (int k = 0; k < 2; ++k) s.advance();
+  EXPECT_TRUE(std::isfinite(s.tip(0).flap_m));
+  std::printf("[ info ] HART II lag frequency %.3f/rev, centrifugal tip flap %.4f m\n",
+              s.lag_frequency() / c.operating.omega, s.tip(0).flap_m);
 }
 
 }  // namespace
