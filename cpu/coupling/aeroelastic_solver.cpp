@@ -278,9 +278,9 @@ void AeroelasticSolver::restore(const Checkpoint& cp) {
   m_steps = steps;
   m_seat_wake.assign(kPrimeSteps + 1, {});
   m_seat_defl.assign(kPrimeSteps + 1, m_defl);
-  for (int k = 0; k <= kPrimeSteps; ++k) {
-    unflatten(cp.f64("deflections." + std::to_string(k)), m_seat_defl[k]);
-    m_seat_wake[k] = get_particles(cp, "wake." + std::to_string(k));
+  for (int i = 0; i <= kPrimeSteps; ++i) {
+    unflatten(cp.f64("deflections." + std::to_string(i)), m_seat_defl[i]);
+    m_seat_wake[i] = get_particles(cp, "wake." + std::to_string(i));
   }
   m_defl = m_seat_defl.back();
   seat();

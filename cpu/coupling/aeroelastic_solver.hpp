@@ -21,9 +21,8 @@
 // revolution on the wake grows freely (subject to the case's own pruning).
 //
 // Lag damping. The beam has no structural damping and the aerodynamic damping of lag is weak,
-// so the first lag mode (below 1.5/rev on a soft-in-plane
-// hingeless blade, 1.15/rev for the HART II blade) would ring through the
-// whole schedule and no revolution would repeat the last. Real blades carry 1-3 % of critical
+// so the first lag mode (below 1.5/rev on a soft-in-plane hingeless blade, 1.15/rev for the
+// HART II blade) would ring through the whole schedule and no revolution would repeat the last. Real blades carry 1-3 % of critical
 // structural damping in lag; the coupling adds an equivalent viscous lag force per unit length,
 // -2 zeta omega_lag m v_lag (zeta = lag_damping_ratio, omega_lag the lowest lag-dominated rotating
 // frequency of the beam at its steady state), from the velocity at the start of the step.
