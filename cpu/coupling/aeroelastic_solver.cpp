@@ -234,10 +234,17 @@ void AeroelasticSolver::seat() {
   m_seat_step = m_steps;
 }
 
+std::vector<std::int32_t> AeroelasticSolver::layout() const {
+  const Discretisation& d = m_case.discretisation;
+  return {m_aero->blades(), d.chordwise_panels, d.spanwise_panels, m_per_rev, d.beam_elements};
+}
+
 void AeroelasticSolver::save(Checkpoint& cp) const {
   if (m_seat_step != m_steps)
     throw Error("coupled solver: a checkpoint needs a re-seat at the same step");
   cp.put("steps", static_cast<double>(m_steps));
+  const std::vector<std::int32_t> layout = this->layout();
+  cp.put("layout", std::span<const std::int32_t>(layout));
   const TrimControls u = controls();
   const std::vector<double> uv{u.collective, u.cyclic_cos, u.cyclic_sin};
   cp.put("controls", std::span<const double>(uv));
@@ -251,6 +258,9 @@ void AeroelasticSolver::save(Checkpoint& cp) const {
 
 void AeroelasticSolver::restore(const Checkpoint& cp) {
   if (m_steps != 0) throw Error("coupled solver: restore needs a freshly built solver");
+  if (cp.i32("layout") != layout())
+    throw InputError("checkpoint: written for another discretisation (blades, panels, azimuth "
+                     "step or beam elements differ from the case)");
   const std::vector<double>& uv = cp.f64("controls");
   PitchControl& p = m_case.operating.pitch;
   p.collective = uv.at(0);

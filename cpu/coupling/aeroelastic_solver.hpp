@@ -12,7 +12,10 @@
 //   3. each beam advances one BDF2 step to t_n+1 under them, with the bearing pitch at t_n+1;
 //   4. the beams' states at t_n+1 set the deflections of every spanwise panel node.
 // The loads therefore lead the structure by one step (a staggered scheme, first order in the
-// coupling); the beams start from their steady solution under centrifugal loads.
+// coupling); the beams start from their steady solution under centrifugal loads. Gravity is left
+// out (about 1e-4 of the centrifugal load on a model blade); the structural degrees of freedom
+// handed to the panels are the full displacement (extension, lag, flap) and rotation (torsion
+// and both bending slopes) of the reference line, with their rates.
 //
 // Wake before schedule.wake_start_revolution: particles are released and convected as usual but
 // truncated to an age of one revolution. The ramp and the structural transient need the inflow of
@@ -95,6 +98,7 @@ class AeroelasticSolver {
   void set_beam_pitch(int blade, double t);
   void update_deflections(double t);
   void rebuild();
+  std::vector<std::int32_t> layout() const;  // what a checkpoint must match
   void seat();  // builds the panel solver from m_seat_wake / m_seat_defl at the current step
   void add_lag_damping(int blade, std::vector<beam::DistributedLoad>& loads) const;
   void beam_step(int blade, const std::vector<beam::DistributedLoad>& loads, double pitch);

@@ -99,8 +99,8 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   const double q_ref = c.operating.density * std::pow(omega * R, 2) * chord * R;
 
   CoupledRunSummary sum;
-  PeriodicityMonitor monitor(c.schedule.periodicity_tolerance > 0.0 ? c.schedule.periodicity_tolerance
-                                                                    : 0.0);
+  // Tolerance 0: every revolution runs; the changes are still reported.
+  PeriodicityMonitor monitor(std::max(c.schedule.periodicity_tolerance, 0.0));
   std::optional<TrimController> trim;
   if (c.operating.trim) {
     const TrimTarget& t = *c.operating.trim;
