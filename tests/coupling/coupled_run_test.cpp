@@ -1,0 +1,206 @@
+// The coupled solver on a reduced HART II case (2 blades, 4 x 6 panels, 20 deg steps, 5 beam
+// elements): schedule, periodicity, outputs, static consistency and restart.
+#include "cpu/coupling/coupled_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "common/case_reader.hpp"
+#include "common/units.hpp"
+#include "cpu/coupling/aeroelastic_solver.hpp"
+#include "cpu/coupling/coupled_io.hpp"
+
+namespace rw::coupling {
+namespace {
+
+namespace fs = std::filesystem;
+
+Case reduced_hart2(double revolutions) {
+  Case c = read_case(std::string(RW_SOURCE_DIR) + "/cases/hart2_baseline.yaml").data;
+  c.rotor.blades = 2;
+  c.discretisation.chordwise_panels = 4;
+  c.discretisation.spanwise_panels = 6;
+  c.discretisation.azimuth_step = to_rad(20.0);
+  c.discretisation.beam_elements = 5;
+  c.schedule.revolutions = revolutions;
+  c.schedule.load_ramp_revolutions = 1.0;
+  c.schedule.wake_start_revolution = 2.0;
+  c.schedule.periodicity_tolerance = 0.0;  // run every revolution: the test reads the changes
+  c.schedule.checkpoint_every_revolutions = 1.0;
+  c.operating.trim->thrust = 1650.0;  // half the rotor: half the thrust
+  c.acoustics.samples_per_revolution = 64;
+  c.acoustics.observers.resize(1);
+  c.acoustics.observers[0].count_u = 3;
+  c.acoustics.observers[0].count_v = 2;
+  c.outputs.plots = false;
+  return c;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("rw_coupled_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::size_t columns_of(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  return static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+}
+
+std::vector<double> all_rows(const fs::path& csv) {
+  return earlier_rows(csv, columns_of(csv), 1e300);
+}
+
+TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
+  const Case c = reduced_hart2(4.0);
+  const fs::path out = fresh_dir("full");
+  const CoupledRunSummary s = run_coupled(c, Backend::cpu, out);
+  for (double d : s.periodicity_changes) std::printf("[ info ] change %.4g\n", d);
+  std::printf("[ info ] thrust %.1f N, tip flap mean %.4f m p2p %.4f m, torsion %.3f deg, "
+              "changes %.3g %.3g %.3g .. %.3g, particles %zu, %.1f s\n",
+              s.thrust_N, s.tip_flap_mean_m, s.tip_flap_p2p_m, to_deg(s.tip_torsion_mean_rad),
+              s.periodicity_changes[0], s.periodicity_changes[1], s.periodicity_changes[2], s.periodicity_changes.back(),
+              s.particles, s.wall_s);
+  EXPECT_EQ(s.steps, 72);
+  // Loads ramped linearly over the first revolution (18 steps), then full.
+  const std::vector<double> rot = all_rows(out / "rotor.csv");
+  const std::size_t nc = columns_of(out / "rotor.csv");
+  ASSERT_EQ(rot.size(), 72 * nc);
+  EXPECT_DOUBLE_EQ(rot[nc - 1], 0.0);
+  EXPECT_NEAR(rot[9 * nc + nc - 1], 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(rot[30 * nc + nc - 1], 1.0);
+  // Periodicity: the change per revolution falls.
+  ASSERT_EQ(s.periodicity_changes.size(), 3u);
+  for (std::size_t k = 1; k < s.periodicity_changes.size(); ++k)
+    EXPECT_LT(s.periodicity_changes[k], s.periodicity_changes[k - 1]);
+  EXPECT_LT(s.periodicity_changes.back(), 0.6);
+  // Outputs: every file, rows for every step and blade, finite numbers.
+  EXPECT_EQ(all_rows(out / "tip_deflection.csv").size(), 72u * 2 * 6);
+  EXPECT_EQ(all_rows(out / "loads.csv").size(), 72u * 2 * 6 * 12);
+  EXPECT_GE(all_rows(out / "trim.csv").size(), 9u);
+  EXPECT_TRUE(fs::exists(out / "checkpoint.rwcp"));
+  EXPECT_TRUE(fs::exists(out / "noise" / "summary.json"));
+  ASSERT_EQ(s.noise.size(), 1u);
+  EXPECT_GT(s.noise[0].max_oaspl_db, 40.0);
+  EXPECT_GT(s.thrust_N, 300.0);
+  // Flap relative to the 2.5 deg precone line: thrust (~830 N a blade) cones the blade to about
+  // T (2/3 R) / (m Omega^2 R^3 / 3) = 2.1 deg, so the tip sits about (2.1 - 2.5) deg x 1.56 m
+  // = -0.011 m below it, give or take the flexible root and the 1/rev flapping.
+  EXPECT_GT(s.tip_flap_mean_m, -0.04);
+  EXPECT_LT(s.tip_flap_mean_m, 0.02);
+  EXPECT_GT(s.tip_flap_p2p_m, 1e-3);
+}
+
+// A run stopped after its checkpoint at revolution 2 and restarted from it ends where the
+// uninterrupted run ends, bitwise: loads, deflections and trim.
+TEST(CoupledRun, RestartReproducesTheUninterruptedRun) {
+  const Case c = reduced_hart2(3.0);
+  const fs::path full = fresh_dir("ref"), part = fresh_dir("part");
+  const CoupledRunSummary whole = run_coupled(c, Backend::cpu, full);
+  // Two revolutions with a checkpoint after the first; the restart continues from it.
+  Case one = c;
+  one.schedule.revolutions = 2.0;
+  run_coupled(one, Backend::cpu, part);
+  const fs::path cp = part / "cp1.rwcp";
+  fs::copy_file(part / "checkpoint.rwcp", cp);
+  const CoupledRunSummary r = run_coupled(c, Backend::cpu, part, {}, cp);
+  EXPECT_EQ(r.start_step, 18);
+  ASSERT_EQ(r.noise.size(), 1u);
+  EXPECT_EQ(r.noise[0].max_oaspl_db, whole.noise[0].max_oaspl_db);
+  EXPECT_EQ(r.trim_history.size(), whole.trim_history.size());
+  for (const char* f : {"rotor.csv", "tip_deflection.csv", "loads.csv", "trim.csv"}) {
+    const std::vector<double> a = all_rows(full / f), b = all_rows(part / f);
+    ASSERT_EQ(a.size(), b.size()) << f;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+    EXPECT_EQ(worst, 0.0) << f;
+  }
+}
+
+// Hover, no cyclic, no trim: after the transient the tip flap of the coupled solution equals the
+// beam's own steady solution under the loads the coupling last applied.
+TEST(CoupledRun, HoverTipFlapMatchesTheBeamsStaticSolution) {
+  Case c = reduced_hart2(3.0);
+  c.operating.free_stream = 0.0;
+  c.operating.shaft_angle = 0.0;
+  c.operating.pitch = PitchControl{to_rad(6.0), 0.0, 0.0, {}};
+  c.operating.trim.reset();
+  c.acoustics.enabled = false;
+  AeroelasticSolver s(c, Backend::cpu);
+  while (s.steps() < 54) s.advance();
+  const double coupled = s.tip(0).flap_m;
+  beam::BeamModel m = beam_model(c);
+  m.pitch = s.frames().beam_angle(to_rad(6.0));
+  beam::BladeStructure beam(m);
+  beam.set_element_loads(s.applied_loads(0));
+  beam.steady(4);
+  const double stat = tip_deflection(station_deflection(beam, s.frames(), c.rotor.radius,
+                                                        to_rad(6.0), 0.0),
+                                     s.frames()).flap_m;
+  std::printf("[ info ] hover tip flap: coupled %.5f m, beam static %.5f m\n", coupled, stat);
+  EXPECT_GT(stat, 1e-3);
+  EXPECT_NEAR(coupled, stat, 0.05 * std::abs(stat));
+}
+
+}  // namespace
+}  // namespace rw::coupling
+
+namespace rw::coupling {
+namespace {
+
+// Re-seating the panel solver (checkpoint, trim) primes it by one step from the kept state; what
+// that priming cannot restore (the last near-wake release seen by the primed solve) perturbs the
+// loads a little and briefly. Measured against a run that never re-seats.
+TEST(CoupledRun, ReseatPerturbsTheLoadsOnlySlightly) {
+  Case c = reduced_hart2(2.0);
+  c.operating.trim.reset();
+  c.acoustics.enabled = false;
+  const fs::path a = fresh_dir("seat"), b = fresh_dir("noseat");
+  run_coupled(c, Backend::cpu, a);
+  c.schedule.checkpoint_every_revolutions = 0.0;
+  run_coupled(c, Backend::cpu, b);
+  const std::vector<double> ra = all_rows(a / "rotor.csv"), rb = all_rows(b / "rotor.csv");
+  const std::size_t nc = columns_of(a / "rotor.csv");
+  ASSERT_EQ(ra.size(), rb.size());
+  double worst = 0.0, mean = 0.0;
+  for (std::size_t k = 18; k < 36; ++k) {
+    worst = std::max(worst, std::abs(ra[k * nc + 2] - rb[k * nc + 2]));
+    mean += rb[k * nc + 2] / 18.0;
+  }
+  for (std::size_t k = 0; k < 18; ++k) EXPECT_EQ(ra[k * nc + 2], rb[k * nc + 2]);
+  std::printf("[ info ] re-seat: largest thrust change over the next revolution %.3g N of %.1f N\n",
+              worst, mean);
+  EXPECT_LT(worst, 0.015 * mean);  // measured 0.9 %, on the first step after it, decaying
+}
+
+}  // namespace
+}  // namespace rw::coupling
+
+namespace rw::coupling {
+namespace {
+
+// The full HART II case's inputs (4 blades, 10 x 30 panels, 20 beam elements, 1 deg steps) set
+// up the coupled solver and take its first steps.
+TEST(CoupledRun, FullHart2CaseStarts) {
+  const Case c = read_case(std::string(RW_SOURCE_DIR) + "/cases/hart2_baseline.yaml").data;
+  AeroelasticSolver s(c, Backend::cpu);
+  for (const auto& m : s.beam(0).modes(6))
+    std::printf("[ info ] mode %.3f/rev flap %.2f lag %.2f torsion %.2f\n",
+                m.frequency / c.operating.omega, m.flap_share, m.lag_share, m.torsion_share);
+  EXPECT_EQ(s.steps_per_revolution(), 360);
+  // Soft in plane: the first lag mode lies below 1.5/rev (1.15/rev with the Table 2 data).
+  EXPECT_GT(s.lag_frequency(), 0.5 * c.operating.omega);
+  EXPECT_LT(s.lag_frequency(), 1.5 * c.operating.omega);
+  for (int k = 0; k < 2; ++k) s.advance();
+  EXPECT_TRUE(std::isfinite(s.tip(0).flap_m));
+  std::printf("[ info ] HART II lag frequency %.3f/rev, centrifugal tip flap %.4f m\n",
+              s.lag_frequency() / c.operating.omega, s.tip(0).flap_m);
+}
+
+}  // namespace
+}  // namespace rw::coupling
