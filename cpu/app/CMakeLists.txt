@@ -1,5 +1,5 @@
 add_library(rw_app STATIC run_command.cpp check_command.cpp noise_command.cpp version.cpp solve.cpp)
-target_link_libraries(rw_app PUBLIC rw_common rw_backend rw_panel rw_acoustics PRIVATE rw_warnings)
+target_link_libraries(rw_app PUBLIC rw_common rw_backend rw_panel rw_acoustics rw_coupling PRIVATE rw_warnings)
 add_dependencies(rw_app rw_revision)
 target_include_directories(rw_app PRIVATE ${RW_GENERATED_DIR})
 target_compile_definitions(rw_app PRIVATE

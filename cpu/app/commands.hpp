@@ -10,6 +10,7 @@ struct RunOptions {
   std::string out_dir;  // empty: out/<case name>
   std::string backend = "auto";
   std::vector<std::string> overrides;
+  std::string restart;  // checkpoint file to continue from
 };
 
 int run_command(const RunOptions& options);

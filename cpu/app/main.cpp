@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--backend", run.backend, "Compute backend for the aerodynamic kernels")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   run_cmd->add_option("--set", run.overrides, "Override a case value: key.path=value (repeatable)");
+  run_cmd->add_option("--restart", run.restart,
+                      "Continue an elastic run from its checkpoint (copy checkpoint.rwcp first)")
+      ->check(CLI::ExistingFile);
 
   std::string check_file;
   std::vector<std::string> check_overrides;

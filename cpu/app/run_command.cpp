@@ -35,6 +35,7 @@ int run_command(const RunOptions& options) {
   s["case"] = c.name;
   s["case_file"] = c.file.string();
   s["overrides"] = options.overrides;
+  if (!options.restart.empty()) s["restarted_from"] = options.restart;
   s["backend"] = to_string(backend);
   s["device"] = device_summary(backend);
   s["rotorwake_version"] = version_text();
@@ -44,7 +45,7 @@ int run_command(const RunOptions& options) {
   dir.log("rotorwake run " + c.name + " on " + to_string(backend) + " into " + dir.path().string());
   dir.write_summary("running");
   try {
-    const std::string status = solve(lc, backend, dir);
+    const std::string status = solve(lc, backend, dir, options.restart);
     dir.write_summary(status);
     dir.log("finished (" + status + ") in " + std::to_string(dir.elapsed_seconds()) + " s");
   } catch (const std::exception& e) {

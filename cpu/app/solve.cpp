@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "common/progress.hpp"
 #include "common/units.hpp"
+#include "cpu/coupling/coupled_run.hpp"
 #include "cpu/panel/run_rigid.hpp"
 
 namespace rw::app {
@@ -34,17 +35,56 @@ void write_rigid_summary(const panel::RigidRunSummary& r, nlohmann::json& s) {
   h["mean_lift_N_per_m"] = r.mean_lift_N_per_m;
 }
 
+void write_coupled_summary(const coupling::CoupledRunSummary& r, nlohmann::json& s) {
+  s["steps"] = r.steps;
+  s["start_step"] = r.start_step;
+  s["revolutions"] = r.revolutions;
+  s["particles"] = r.particles;
+  s["periodic"] = r.periodic;
+  s["periodicity_changes"] = r.periodicity_changes;
+  auto& h = s["results"];
+  h["note"] = "means over the last revolution; elastic blades (beam coupled every step)";
+  h["CT"] = r.ct;
+  h["thrust_N"] = r.thrust_N;
+  h["torque_N_m"] = r.torque_N_m;
+  h["power_W"] = r.power_W;
+  h["hub_force_N"] = {r.hub_force_N[0], r.hub_force_N[1], r.hub_force_N[2]};
+  h["hub_moment_N_m"] = {r.hub_moment_N_m[0], r.hub_moment_N_m[1], r.hub_moment_N_m[2]};
+  h["tip_flap_mean_m"] = r.tip_flap_mean_m;
+  h["tip_flap_peak_to_peak_m"] = r.tip_flap_p2p_m;
+  h["tip_torsion_mean_deg"] = r.tip_torsion_mean_rad / deg;
+  h["trimmed"] = r.trimmed;
+  h["controls_deg"] = {{"collective", r.controls.collective / deg},
+                       {"cyclic_cos", r.controls.cyclic_cos / deg},
+                       {"cyclic_sin", r.controls.cyclic_sin / deg}};
+  for (const auto& n : r.noise) {
+    nlohmann::json j;
+    acoustics::to_json(j, n);
+    h["noise"].push_back(j);
+  }
+}
+
 }  // namespace
 
-std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir) {
+std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
+                  const std::filesystem::path& restart_from) {
   const Case& c = lc.data;
-  if (c.elastic)
-    throw Error(c.file.string() + ": elastic: the aeroelastic coupling of beam and panels is not "
-                "part of this build yet; run with --set elastic=false for rigid blades");
   const double steps_per_rev = 2.0 * pi / c.discretisation.azimuth_step;
   Progress progress(long(std::lround(steps_per_rev * c.schedule.revolutions)), steps_per_rev,
                     std::cerr, Progress::stderr_is_terminal());
   const auto report = [&](const panel::RunProgress& p) { progress.update(p.step, p.particles); };
+  if (c.elastic) {
+    const coupling::CoupledRunSummary r =
+        coupling::run_coupled(c, backend, dir.path(), report, restart_from);
+    progress.finish();
+    write_coupled_summary(r, dir.summary());
+    dir.log("CT " + std::to_string(r.ct) + ", tip flap " + std::to_string(r.tip_flap_mean_m) +
+            " m, periodic " + (r.periodic ? "yes" : "no") + ", " + std::to_string(r.particles) +
+            " particles after " + std::to_string(r.steps) + " steps");
+    return "completed";
+  }
+  if (!restart_from.empty())
+    throw InputError("--restart: restarting is for elastic (coupled) runs; a rigid run is rerun");
   const panel::RigidRunSummary r = panel::run_rigid(c, backend, dir.path(), report);
   progress.finish();
   write_rigid_summary(r, dir.summary());

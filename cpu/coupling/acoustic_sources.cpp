@@ -1,6 +1,7 @@
 #include "acoustic_sources.hpp"
 
 #include "common/error.hpp"
+#include "cpu/acoustics/noise_evaluator.hpp"
 #include "cpu/acoustics/rigid_blade_surface.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 
@@ -29,6 +30,28 @@ acoustics::ObserverSet observers_from_case(const ObserverGroup& g) {
       return acoustics::sphere_observers(vec(g.origin), g.radius, g.count_u, g.count_v);
   }
   throw Error("observer group '" + g.name + "': unknown kind");
+}
+
+std::vector<acoustics::NoiseSummary> write_case_noise(const Case& c, const Vec3& free_stream,
+                                                      const acoustics::SurfaceSourceHistory& sources,
+                                                      const std::filesystem::path& out_dir) {
+  const acoustics::Medium medium{c.operating.density, c.operating.speed_of_sound};
+  const acoustics::HubMotion motion = c.acoustics.frame == AcousticFrame::wind_tunnel
+                                          ? acoustics::wind_tunnel_frame(free_stream)
+                                          : acoustics::flight_frame(-1.0 * free_stream, true);
+  const acoustics::EmissionSet src = acoustics::surface_emission(sources, medium, motion);
+  acoustics::ObserverTimeGrid grid;
+  grid.mode = acoustics::ObserverTimeGrid::Mode::periodic;
+  grid.n_samples = c.acoustics.samples_per_revolution;
+  std::vector<acoustics::NoiseSummary> out;
+  for (const ObserverGroup& g : c.acoustics.observers) {
+    const acoustics::ObserverSet obs = observers_from_case(g);
+    const acoustics::NoiseResult r = acoustics::evaluate_noise(src, obs, medium, motion, grid);
+    out.push_back(acoustics::write_noise_group((out_dir / "noise" / g.name).string(), g.name, obs,
+                                               r, c.rotor.blades, c.rotor.radius, c.outputs.plots));
+  }
+  acoustics::write_summary((out_dir / "noise").string(), out);
+  return out;
 }
 
 SurfaceSourceRecorder::SurfaceSourceRecorder(const panel::RotorSolver& solver) {

@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "common/case_model.hpp"
+#include <filesystem>
+
+#include "cpu/acoustics/noise_output.hpp"
 #include "cpu/acoustics/observers.hpp"
 #include "cpu/acoustics/surface_source.hpp"
 
@@ -16,6 +19,13 @@ class RotorSolver;
 namespace rw::coupling {
 
 acoustics::ObserverSet observers_from_case(const ObserverGroup& group);
+
+// Noise of one recorded revolution on every observer group of the case, written into
+// out_dir/noise/<group>/ with out_dir/noise/summary.json. free_stream: the tunnel flow in hub axes
+// (m/s); in the flight frame the hub flies against it through still air, microphones carried along.
+std::vector<acoustics::NoiseSummary> write_case_noise(const Case& c, const Vec3& free_stream,
+                                                      const acoustics::SurfaceSourceHistory& sources,
+                                                      const std::filesystem::path& out_dir);
 
 class SurfaceSourceRecorder {
  public:

@@ -58,30 +58,6 @@ panel::RotorLoads mean_of(const std::vector<panel::RotorLoads>& v) {
   return m;
 }
 
-void write_noise(const Case& c, const panel::RotorSolver& aero,
-                 const acoustics::SurfaceSourceHistory& h, const fs::path& out_dir,
-                 CoupledRunSummary& sum) {
-  const acoustics::Medium medium{c.operating.density, c.operating.speed_of_sound};
-  // Hub and microphones fixed in the tunnel; for the flight frame the hub flies through still
-  // air against the same relative stream with the microphones carried along.
-  const Vec3 u = aero.kinematics().free_stream();
-  const acoustics::HubMotion motion = c.acoustics.frame == AcousticFrame::wind_tunnel
-                                          ? acoustics::wind_tunnel_frame(u)
-                                          : acoustics::flight_frame(-1.0 * u, true);
-  const acoustics::EmissionSet src = acoustics::surface_emission(h, medium, motion);
-  acoustics::ObserverTimeGrid grid;
-  grid.mode = acoustics::ObserverTimeGrid::Mode::periodic;
-  grid.n_samples = c.acoustics.samples_per_revolution;
-  for (const ObserverGroup& g : c.acoustics.observers) {
-    const acoustics::ObserverSet obs = observers_from_case(g);
-    const acoustics::NoiseResult r = acoustics::evaluate_noise(src, obs, medium, motion, grid);
-    sum.noise.push_back(acoustics::write_noise_group((out_dir / "noise" / g.name).string(), g.name,
-                                                     obs, r, c.rotor.blades, c.rotor.radius,
-                                                     c.outputs.plots));
-  }
-  acoustics::write_summary((out_dir / "noise").string(), sum.noise);
-}
-
 }  // namespace
 
 CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& out_dir,
@@ -255,7 +231,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   sum.revolutions = static_cast<double>(step) / per_rev;
   sum.particles = s.aero().wake()->count();
   if (acoustic && last_sources.frames.size() == static_cast<std::size_t>(per_rev))
-    write_noise(c, s.aero(), last_sources, out_dir, sum);
+    sum.noise = write_case_noise(c, s.aero().kinematics().free_stream(), last_sources, out_dir);
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }

@@ -47,5 +47,5 @@ set_tests_properties(cli.noise_job PROPERTIES PASS_REGULAR_EXPRESSION "noise res
 
 # A run that goes wrong keeps what it wrote: summary.json says failed and why.
 add_test(NAME cli.failed_run_keeps_summary COMMAND ${CMAKE_COMMAND}
-  -DRW=${rw} -DCASE=${cases}/hart2_baseline.yaml -DOUT=${out}/failed
+  -DRW=${rw} -DCASE=${cases}/caradonna_tung_hover.yaml -DOUT=${out}/failed
   -P ${CMAKE_CURRENT_SOURCE_DIR}/failed_run_keeps_summary.cmake)

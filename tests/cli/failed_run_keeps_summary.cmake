@@ -1,7 +1,10 @@
-# An elastic case cannot run without the aeroelastic coupling: the run must stop with a message
-# and leave case.resolved.yaml and a summary.json whose status is failed.
+# A run that fails after it started (here: loads.csv cannot be created because a folder of that
+# name is in the way) must stop with a message and leave case.resolved.yaml, the log and a
+# summary.json whose status is failed and that says why.
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${RW} run ${CASE} --backend cpu --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(MAKE_DIRECTORY ${OUT}/loads.csv)
+execute_process(COMMAND ${RW} run ${CASE} --backend cpu --out ${OUT}
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(rc EQUAL 0)
   message(FATAL_ERROR "the run succeeded; expected it to stop")
 endif()
@@ -13,6 +16,6 @@ endforeach()
 file(READ ${OUT}/summary.json summary)
 string(JSON status GET "${summary}" status)
 string(JSON error GET "${summary}" error)
-if(NOT status STREQUAL "failed" OR error STREQUAL "")
+if(NOT status STREQUAL "failed" OR NOT error MATCHES "loads.csv")
   message(FATAL_ERROR "summary.json: status '${status}', error '${error}'")
 endif()
