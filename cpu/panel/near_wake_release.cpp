@@ -12,21 +12,21 @@ namespace {
 // region is very elongated (tip strips of a cosine-spaced rotor blade).
 constexpr int kMaxParticlesPerEdge = 6;
 
-// An edge of vector `edge` (circulation already in it) with midpoint `mid`, between rows of
-// other particles spaced `across` apart, becomes n particles at spacing |edge| / n close to
-// `across`, each with core factor * max(spacing, across): the particle sheet then overlaps in
-// both directions (Winckelmans & Leonard 1993: cores must exceed the particle spacing).
-void emit_edge(const Vec3& mid, const Vec3& edge, double across, double core_factor, bool split,
-               std::int32_t tag, double time_s, particles::ParticleArrays& out) {
+// An edge of vector `edge` (m) with circulation `gamma` (m^2/s) and midpoint `mid`, between rows
+// of other particles spaced `across` apart, becomes n particles (n = 1 unless split) at spacing
+// |edge| / n close to `across`, each with core factor * max(spacing, across): the particle sheet
+// then overlaps in both directions (Winckelmans & Leonard 1993: cores must exceed the spacing).
+void emit_edge(const Vec3& mid, const Vec3& edge, double gamma, double across, double core_factor,
+               bool split, std::int32_t tag, double time_s, particles::ParticleArrays& out) {
   const double len = norm(edge);
-  if (len == 0.0) return;
+  if (len == 0.0 || gamma == 0.0) return;
   int n = split && across > 0.0 ? static_cast<int>(std::ceil(len / across - 1e-9)) : 1;
   n = std::clamp(n, 1, kMaxParticlesPerEdge);
   const double spacing = len / n;
   const double core = core_factor * std::max(spacing, across);
   for (int k = 0; k < n; ++k) {
     const double f = (k + 0.5) / n - 0.5;
-    out.push_back(mid + edge * f, edge / static_cast<double>(n), core, tag, time_s);
+    out.push_back(mid + edge * f, edge * (gamma / n), core, tag, time_s);
   }
 }
 
@@ -60,14 +60,17 @@ void NearWake::release(int b, const SurfacePanels& s, const double* g, double ti
     // cosine-spaced blade would become rows of particles with cores of the tip-strip width at tip
     // vortex strength, which the explicit stretching step cannot integrate at rotor time steps
     // (it diverges at 10 deg steps); one particle keeps its core at the released length.
-    emit_edge((E[k] + M[k]) * 0.5, trail[k], across, m_core_factor, false,
+    const Vec3 edge = M[k] - E[k];
+    const double l2 = norm2(edge);
+    if (l2 == 0.0) continue;
+    emit_edge((E[k] + M[k]) * 0.5, edge, dot(trail[k], edge) / l2, across, m_core_factor, false,
               wake_tag(b, WakeKind::trailing, k), time_s, out);
   }
   for (int j = 0; j < m_ns; ++j) {
     const auto c = strip_corners(E, M, j, s.sense);
     // Far edge c2 -> c3 with Gamma_j plus the previous near edge, now on the marker line from c3
     // to c2, with the previous strength; shed rows are spaced by the streamwise length.
-    emit_edge((c[2] + c[3]) * 0.5, (c[2] - c[3]) * (m_pending[b][j].gamma - g[j]), stream[j],
+    emit_edge((c[2] + c[3]) * 0.5, c[2] - c[3], m_pending[b][j].gamma - g[j], stream[j],
               m_core_factor, true, wake_tag(b, WakeKind::shed, j), time_s, out);
     // The pending line is as sharp as the strip's far edge it cancels (up to the newest shed
     // vorticity) at the collocation points: same (lattice) regularisation, no particle core.

@@ -40,6 +40,20 @@ struct RotorLoads {
 // Rotor totals from section loads (sum over strips of force and moment per unit span times width).
 RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, const Case& c);
 
+// Wall-clock seconds spent in each part of advance(), summed over the steps (for the benchmarks'
+// share of time per kernel).
+struct StepTimings {
+  double geometry = 0.0;      // mesh, strip, particle release
+  double influence = 0.0;     // influence matrix and LU factorisation
+  double wake_on_blades = 0.0;  // particle + pending-line velocity at the collocation points
+  double solve_loads = 0.0;   // back-substitution, strip velocity, pressures, section loads
+  double markers = 0.0;       // field upload, marker convection
+  double particles = 0.0;     // particle engine step (with the panel field at every stage)
+  double total() const {
+    return geometry + influence + wake_on_blades + solve_loads + markers + particles;
+  }
+};
+
 class RotorSolver {
  public:
   // Kernels, particle engine and C81 polars for the backend, from the case.
@@ -70,6 +84,7 @@ class RotorSolver {
   double dt() const { return m_dt; }
   int steps() const { return m_steps; }
   int factorisations() const { return m_system.factorisations(); }
+  const StepTimings& timings() const { return m_timings; }
   double azimuth(int blade) const { return m_kinematics.azimuth(blade, m_load_time); }
 
   const std::vector<SectionLoad>& section_loads(int blade) const { return m_sections[blade]; }
@@ -106,6 +121,7 @@ class RotorSolver {
   std::vector<double> m_gamma, m_gamma_prev;
   std::vector<std::vector<double>> m_dp;
   std::vector<std::vector<SectionLoad>> m_sections;
+  StepTimings m_timings;
   double m_time = 0.0, m_load_time = 0.0, m_dt = 0.0;
   int m_steps = 0;
 };

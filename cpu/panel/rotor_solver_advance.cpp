@@ -1,15 +1,26 @@
 // One unsteady time step of the rotor (DESIGN.md, data flow steps 1-6): kept apart from the
 // steady solve because it drives the particle engine.
+#include <chrono>
 #include <cmath>
 
 #include "common/error.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 
 namespace rw::panel {
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point& t) {
+  const Clock::time_point now = Clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+}  // namespace
 
 void RotorSolver::advance() {
   if (!m_engine) throw Error("RotorSolver::advance needs a particle engine for the free wake");
   if (!(m_dt > 0.0)) throw InputError("time step: need omega > 0 and an azimuth step, or a time step");
+  auto clock = Clock::now();
   const double t = m_time;
   const Vec3 u_inf = m_kinematics.free_stream();
   place_surfaces(t);
@@ -27,7 +38,9 @@ void RotorSolver::advance() {
     }
     if (batch.size() > 0) m_engine->append(batch.view());
   }
+  m_timings.geometry += seconds_since(clock);
   ensure_factorised();
+  m_timings.influence += seconds_since(clock);
 
   // Wake-induced velocity at the collocation points: particles plus pending lines.
   const std::vector<Vec3> pts = collocation_points();
@@ -39,6 +52,7 @@ void RotorSolver::advance() {
     m_kernels->segment_velocity(pending, pts, upend);
     for (std::size_t k = 0; k < pts.size(); ++k) uw[k] += upend[k];
   }
+  m_timings.wake_on_blades += seconds_since(clock);
   std::vector<double> rhs(pts.size());
   std::size_t off = 0;
   for (const SurfacePanels& s : m_surface) {
@@ -52,6 +66,7 @@ void RotorSolver::advance() {
   for (std::size_t k = 0; k < pts.size(); ++k) dgdt[k] = (m_gamma[k] - m_gamma_prev[k]) / m_dt;
   m_load_time = t;
   compute_loads(uw, dgdt);
+  m_timings.solve_loads += seconds_since(clock);
 
   // Field on the particles during the step: blade rings, strips, pending lines.
   SegmentSet field;
@@ -84,6 +99,7 @@ void RotorSolver::advance() {
       x += (u_inf + um[k] + us[k]) * m_dt;
       ++k;
     }
+  m_timings.markers += seconds_since(clock);
   if (m_engine->count() > 0) {
     m_engine->step(m_dt, t, u_inf);
     const WakeModel& w = m_case.wake;
@@ -99,6 +115,7 @@ void RotorSolver::advance() {
       m_engine->prune(pc, t + m_dt);
     }
   }
+  m_timings.particles += seconds_since(clock);
   m_time = t + m_dt;
   ++m_steps;
 }

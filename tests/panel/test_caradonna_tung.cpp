@@ -1,0 +1,86 @@
+// Caradonna-Tung hover rotor (NASA TM-81232) on a coarse discretisation: thrust coefficient at
+// 5, 8 and 12 deg collective and the section lift at the five pressure stations at 8 deg, against
+// the measurements. The documented finer run (perf/README-panel.md) gives the method's accuracy;
+// this test guards the whole unsteady chain (mesh, kinematics, near wake, particles, loads).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/units.hpp"
+#include "cpu/panel/rotor_solver.hpp"
+#include "tests/panel/caradonna_tung_case.hpp"
+#include "tests/panel/reference_data.hpp"
+
+namespace rw::panel {
+namespace {
+
+// Coarse settings: 4 x 12 panels per blade, 10 deg azimuth steps, 3 revolutions (the thrust has
+// settled to a few per cent by then); particle core twice the released wake panel's size, an
+// overlap ratio that keeps the coarse particle sheet smooth (Winckelmans & Leonard 1993 ask for
+// cores larger than the spacing).
+struct HoverResult {
+  double ct = 0.0;
+  std::vector<double> r_over_R, cl;  // mean over the last revolution, blade-averaged
+};
+
+HoverResult run_hover(double collective_deg) {
+  Case c = testing::caradonna_tung(collective_deg, 4, 12, 10.0, 3.0);
+  c.wake.core_size_factor = 2.0;
+  RotorSolver s(c, Backend::cpu);
+  const int per_rev = 36, steps = 3 * per_rev;
+  HoverResult r;
+  const int ns = c.discretisation.spanwise_panels;
+  r.cl.assign(ns, 0.0);
+  for (int k = 0; k < steps; ++k) {
+    s.advance();
+    if (k < steps - per_rev) continue;
+    r.ct += s.rotor_loads().ct / per_rev;
+    for (int b = 0; b < s.blades(); ++b)
+      for (int j = 0; j < ns; ++j) r.cl[j] += s.section_loads(b)[j].cl / (per_rev * s.blades());
+  }
+  for (int j = 0; j < ns; ++j) r.r_over_R.push_back(s.section_loads(0)[j].r / c.rotor.radius);
+  return r;
+}
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xi) {
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (xi <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (xi - x[k - 1]) / (x[k] - x[k - 1]);
+  return y.back();
+}
+
+// Tolerance on CT: 20 % of the measurement. The coarse run's own discretisation error, measured
+// against the finer run of perf/README-panel.md, is about 10 %; the assumed root cutout (the
+// report does not give the lifting surface's inner end) and a wake only three revolutions old
+// add a few per cent each.
+constexpr double kCtTolerance = 0.20;
+
+class CaradonnaTung : public ::testing::TestWithParam<int> {};
+
+TEST_P(CaradonnaTung, ThrustCoefficientMatchesMeasurement) {
+  const int collective = GetParam();
+  const double measured = testing::measured_ct().at(collective);
+  const HoverResult r = run_hover(collective);
+  std::printf("collective %d deg: CT %.5f, measured %.5f (%+.1f %%)\n", collective, r.ct, measured,
+              100.0 * (r.ct / measured - 1.0));
+  EXPECT_NEAR(r.ct / measured, 1.0, kCtTolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Collectives, CaradonnaTung, ::testing::Values(5, 8, 12));
+
+TEST(CaradonnaTungSections, SectionLiftAtThePressureStations) {
+  // Section lift coefficient at r/R = 0.50, 0.68, 0.80, 0.89, 0.96 (8 deg), interpolated between
+  // strip centres. Tolerance 0.06 absolute (about 20 % of the measured 0.23-0.31): the coarse
+  // lattice's error in the spanwise loading, largest at the two outer stations where the tip
+  // vortex of the preceding blade passes within a chord of the blade at this thrust.
+  const HoverResult r = run_hover(8);
+  for (const auto& [rR, cl_meas] : testing::measured_section_cl()) {
+    const double cl = interpolate(r.r_over_R, r.cl, rR);
+    std::printf("r/R %.2f: cl %.4f, measured %.4f\n", rR, cl, cl_meas);
+    EXPECT_NEAR(cl, cl_meas, 0.06) << "r/R " << rR;
+  }
+  EXPECT_EQ(testing::measured_section_cl().size(), 5u);
+}
+
+}  // namespace
+}  // namespace rw::panel

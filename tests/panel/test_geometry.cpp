@@ -1,0 +1,112 @@
+// Blade mesh and kinematics: planform, pitch, precone, azimuth, body velocity, deflections.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/units.hpp"
+#include "cpu/panel/blade_geometry.hpp"
+#include "cpu/panel/rotor_kinematics.hpp"
+#include "cpu/panel/surface_panels.hpp"
+#include "tests/panel/caradonna_tung_case.hpp"
+
+namespace rw::panel {
+namespace {
+
+Case hover_case() { return testing::caradonna_tung(8.0, 4, 10, 5.0, 1.0); }
+
+TEST(BladeGeometry, ChordPitchAndPreconeOfTheMesh) {
+  Case c = hover_case();
+  const BladeGeometry g(c.rotor, c.discretisation);
+  std::vector<Vec3> x, v;
+  const double theta = 8.0 * deg;
+  g.build(theta, 0.0, {}, x, v);
+  const int nc = g.chordwise_panels();
+  for (int j = 0; j <= g.spanwise_panels(); ++j) {
+    const Vec3 le = x[j * (nc + 1)], te = x[j * (nc + 1) + nc];
+    // Chord length exact; nose-up pitch: leading edge above the trailing edge by c sin(theta)
+    // (the precone tilts the section by only 0.5 deg about a perpendicular axis: 4e-5 relative).
+    EXPECT_NEAR(norm(te - le), 0.1905, 1e-12);
+    EXPECT_NEAR((le.z - te.z) / (0.1905 * std::sin(theta)), 1.0, 1e-3);
+    // Leading edge faces the direction of rotation (+y for a counter-clockwise rotor at psi 0).
+    EXPECT_GT(le.y, te.y);
+    // The pitch-axis point (quarter chord) lies on the coned axis: z = r tan(precone).
+    const Vec3 qc = le + (te - le) * 0.25;
+    EXPECT_NEAR(qc.z, qc.x * std::tan(0.5 * deg), 1e-12);
+  }
+  EXPECT_NEAR(g.node_radius().front(), 0.2 * 1.143, 1e-15);
+  EXPECT_NEAR(g.node_radius().back(), 1.143, 1e-15);
+}
+
+TEST(BladeGeometry, RigidDeflectionMovesAndTurnsTheMesh) {
+  // A deflection field that is one rigid motion (translation d, small rotation about the pitch
+  // axis) must move every node by exactly that motion: the elastic coupling's path into the mesh.
+  Case c = hover_case();
+  c.rotor.precone = 0.0;
+  const BladeGeometry g(c.rotor, c.discretisation);
+  std::vector<Vec3> x0, v0, x1, v1;
+  g.build(0.1, 0.0, {}, x0, v0);
+  const Vec3 d{0.01, -0.02, 0.03}, rot{0.05, 0.0, 0.0}, vel{1.0, 2.0, 3.0}, w{0.0, 0.0, 4.0};
+  std::vector<StationDeflection> defl(g.spanwise_panels() + 1,
+                                      StationDeflection{d, rot, vel, w});
+  g.build(0.1, 0.0, defl, x1, v1);
+  const int nc = g.chordwise_panels();
+  for (int j = 0; j <= g.spanwise_panels(); ++j)
+    for (int i = 0; i <= nc; ++i) {
+      const int k = j * (nc + 1) + i;
+      const Vec3 axis{g.node_radius()[j], 0.0, 0.0};
+      const Vec3 expect = axis + d + rotate_by_vector(rot, x0[k] - axis);
+      EXPECT_NEAR(norm(x1[k] - expect), 0.0, 1e-13);
+      const Vec3 vexp = vel + cross(w, x1[k] - axis - d);
+      EXPECT_NEAR(norm(v1[k] - vexp), 0.0, 1e-12);
+    }
+}
+
+TEST(RotorKinematics, PitchHarmonicsAndRate) {
+  Case c = hover_case();
+  c.operating.pitch = PitchControl{0.1, 0.02, -0.03, {PitchHarmonic{3, 0.004, 0.005}}};
+  const RotorKinematics k(c, 0.0);
+  const double psi = 0.7;
+  EXPECT_NEAR(k.pitch(psi), 0.1 + 0.02 * std::cos(psi) - 0.03 * std::sin(psi) +
+                                0.004 * std::cos(3 * psi) + 0.005 * std::sin(3 * psi),
+              1e-15);
+  // Rate by central differences in time (psi = Omega t): step 1e-6 rad, error ~1e-10.
+  const double h = 1e-6;
+  EXPECT_NEAR(k.pitch_rate(psi), (k.pitch(psi + h) - k.pitch(psi - h)) / (2 * h) * k.omega(), 1e-7);
+  EXPECT_NEAR(k.azimuth(1, 0.0), pi, 1e-15);  // two blades, 180 deg apart
+}
+
+TEST(RotorKinematics, ForwardFlightFreeStreamWithShaftTilt) {
+  // Tunnel stream U along +x; shaft tilted aft by 5 deg: in the hub frame the stream comes up
+  // through the disc at 5 deg.
+  Case c = hover_case();
+  c.operating.free_stream = 30.0;
+  c.operating.shaft_angle = 5.0 * deg;
+  const RotorKinematics k(c, 0.0);
+  EXPECT_NEAR(k.free_stream().x, 30.0 * std::cos(5.0 * deg), 1e-12);
+  EXPECT_NEAR(k.free_stream().z, 30.0 * std::sin(5.0 * deg), 1e-12);
+  // Blade frame to hub frame at psi = 90 deg: the radial axis points to +y.
+  const Vec3 h = k.to_hub(Vec3{1.0, 0.0, 0.0}, pi / 2);
+  EXPECT_NEAR(h.y, 1.0, 1e-15);
+}
+
+TEST(SurfacePanels, NormalsAreasAndCollocationOfAFlatPlate) {
+  // Flat plate chord 1 in x, span 2 in y, 2 x 2 uniform panels: areas 0.5, normals +z, collocation
+  // points at the three-quarter chord of each panel (K&P sec. 12.3).
+  std::vector<Vec3> n, v(9);
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) n.push_back(Vec3{0.5 * i, 1.0 * j, 0.0});
+  SurfacePanels s;
+  build_surface_panels(n, v, 2, 2, 1, s);
+  for (int p = 0; p < 4; ++p) {
+    EXPECT_NEAR(s.area[p], 0.5, 1e-15);
+    EXPECT_NEAR(s.normal[p].z, 1.0, 1e-15);
+  }
+  EXPECT_NEAR(s.colloc[0].x, 0.375, 1e-15);
+  EXPECT_NEAR(s.colloc[1].x, 0.875, 1e-15);
+  EXPECT_NEAR(s.colloc[3].y, 1.5, 1e-15);
+  // Trailing-edge ring nodes a quarter panel behind the trailing edge.
+  EXPECT_NEAR(s.te[0].x, 1.125, 1e-15);
+}
+
+}  // namespace
+}  // namespace rw::panel

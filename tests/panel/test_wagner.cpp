@@ -1,0 +1,85 @@
+// Impulsively started wing of large aspect ratio: the build-up of the mid-span lift after the
+// start against Wagner's function (unsteady near wake, shed vorticity released into particles,
+// particle convection and the d(Gamma)/dt term of the loads all take part).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/units.hpp"
+#include "cpu/panel/rotor_solver.hpp"
+#include "tests/panel/wing_cases.hpp"
+
+namespace rw::panel {
+namespace {
+
+// Wagner's function in R. T. Jones' approximation (NACA Report 681, 1940), within 0.005 of the
+// exact function; s = 2 U t / c, chords travelled times two.
+double wagner(double s) { return 1.0 - 0.165 * std::exp(-0.0455 * s) - 0.335 * std::exp(-0.3 * s); }
+
+constexpr double kAspect = 40.0, kAlpha = 3.0 * deg, kSpeed = 10.0, kChord = 1.0;
+
+Case wagner_wing() {
+  // Uniform spanwise panels one chord wide: the mid-span section is far from the tips.
+  Case c = testing::wing_case(kAspect * kChord, [](double) { return kChord; }, 4, 40, kAlpha,
+                              kSpeed, Spacing::uniform);
+  return c;
+}
+
+// Mid-span lift coefficient over s, normalised by the same wing's steady value (frozen wake).
+std::vector<double> lift_ratio(double ds, double s_end) {
+  const Case c = wagner_wing();
+  SolverOptions o;
+  o.initial_azimuth = pi / 2;
+  o.time_step = ds * kChord / (2.0 * kSpeed);
+  RotorSolver steady(c, make_cpu_panel_kernels(), nullptr, nullptr, o);
+  steady.solve_steady(1000.0 * c.rotor.radius);
+  const int mid = c.discretisation.spanwise_panels / 2;
+  const double cl_ss = steady.section_loads(0)[mid].cl;
+  RotorSolver s(c, Backend::cpu, o);
+  std::vector<double> r;
+  const int steps = static_cast<int>(std::lround(s_end / ds)) + 1;
+  for (int k = 0; k < steps; ++k) {
+    s.advance();  // loads at s = k ds
+    r.push_back(s.section_loads(0)[mid].cl / cl_ss);
+  }
+  return r;
+}
+
+TEST(ImpulsiveStart, MidSpanLiftFollowsWagnersFunction) {
+  // Tolerance 0.06 on the normalised lift for s >= 3 (after the added-mass impulse of the start,
+  // which Wagner's circulatory function leaves out, and the first steps, where the first-order
+  // time discretisation adds most: next test). A finite wing's lift, normalised by its own
+  // steady value, rises faster than Wagner's 2D function because its trailing-vortex downwash
+  // builds up over s ~ 2 b / c (Jones 1940): at this aspect ratio the excess is 0.03-0.05,
+  // halving from A = 16 to A = 40; the time step adds ~0.01 at s = 4 (next test).
+  const double ds = 0.25;
+  const std::vector<double> r = lift_ratio(ds, 12.0);
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const double s = k * ds;
+    if (s < 3.0) continue;
+    EXPECT_NEAR(r[k], wagner(s), 0.06) << "s = " << s;
+    if (std::fmod(s, 4.0) == 0.0) std::printf("s %.1f  cl/cl_ss %.4f  Wagner %.4f\n", s, r[k], wagner(s));
+  }
+  // Monotonic build-up after the start.
+  for (std::size_t k = static_cast<std::size_t>(3.0 / ds) + 1; k < r.size(); ++k)
+    EXPECT_GT(r[k], r[k - 1] - 1e-4) << "s = " << k * ds;
+}
+
+TEST(ImpulsiveStart, LiftAtFixedTimeConvergesWithTheTimeStep) {
+  // The first particles sit between the strip end (eps U dt behind the trailing edge) and the
+  // convected markers, so the wake and the lift converge as dt -> 0: the difference to Wagner's
+  // function at s = 4 must shrink from ds = 1 to 0.5 to 0.25 (a first-order scheme halves it).
+  double err[3];
+  const double ds[3] = {1.0, 0.5, 0.25};
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<double> r = lift_ratio(ds[k], 4.0);
+    err[k] = std::abs(r.back() - wagner(4.0));
+    std::printf("ds %.2f: cl/cl_ss(4) - Wagner = %.4f\n", ds[k], r.back() - wagner(4.0));
+  }
+  EXPECT_LT(err[1], err[0]);
+  EXPECT_LT(err[2], err[1]);
+}
+
+}  // namespace
+}  // namespace rw::panel
