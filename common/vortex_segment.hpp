@@ -3,10 +3,10 @@
 // segment, Katz & Plotkin, Low-Speed Aerodynamics, 2nd ed., eq. 10.115), with the cut-off
 // cut-off regularisation of van Garrel (ECN-C--03-079, 2003, sec. 5.2): the singular denominator
 // |r1||r2|(|r1||r2| + r1.r2) gets (1/2) core^2 |r0|^2 added. At distance h from the middle of a
-// long segment the denominator is ~|r0|^2 h^2 / 2, so the result is Gamma h / (2 pi (h^2 + core^2)):
-// an algebraic (Scully-type) core of radius `core`, bounded on the segment and on its extension,
-// with the far field unchanged to relative O(core^2 / d^2).
-// One source of truth for the OpenMP loops and the CUDA kernels.
+// long segment the denominator is ~|r0|^2 h^2 / 2, so the result is Gamma h / (2 pi (h^2 +
+// core^2)): an algebraic (Scully-type) core of radius `core`, bounded on the segment and on its
+// extension, with the far field unchanged to relative O(core^2 / d^2). One source of truth for the
+// OpenMP loops and the CUDA kernels.
 #include "common/host_device.hpp"
 #include "common/vec3.hpp"
 

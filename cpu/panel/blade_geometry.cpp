@@ -58,15 +58,15 @@ BladeGeometry::BladeGeometry(const Rotor& rotor, const Discretisation& disc)
         m_station_airfoil[s] = static_cast<int>(k);
         found = true;
       }
-    if (!found) throw InputError("blade station " + std::to_string(s) + ": unknown airfoil '" +
-                                 st.airfoil[s] + "'");
+    if (!found)
+      throw InputError("blade station " + std::to_string(s) + ": unknown airfoil '" +
+                       st.airfoil[s] + "'");
   }
   if (m_lines.empty()) m_lines.emplace_back("0012");  // flat mean line when no airfoil is given
 
   const std::vector<double> s = node_distribution(disc.spanwise_spacing, m_ns);
-  m_xc = node_distribution(disc.chordwise_spacing == Spacing::uniform ? Spacing::uniform
-                                                                       : Spacing::cosine,
-                           m_nc);
+  m_xc = node_distribution(
+      disc.chordwise_spacing == Spacing::uniform ? Spacing::uniform : Spacing::cosine, m_nc);
   m_r.resize(m_ns + 1);
   m_chord.resize(m_ns + 1);
   m_twist.resize(m_ns + 1);
@@ -145,7 +145,8 @@ void BladeGeometry::build(double pitch_rad, double pitch_rate_rad_s,
                          upp * (m_camber[k] * m_chord[j]);
       const Vec3 arm = rotate_by_vector(d.rotation, local);
       x[k] = axis_point + arm;
-      v[k] = d.velocity + cross(d.angular_velocity + rotate_by_vector(d.rotation, omega_pitch), arm);
+      v[k] =
+          d.velocity + cross(d.angular_velocity + rotate_by_vector(d.rotation, omega_pitch), arm);
     }
   }
 }

@@ -32,9 +32,9 @@ class BladeGeometry {
   int spanwise_panels() const { return m_ns; }
   int node_count() const { return (m_nc + 1) * (m_ns + 1); }
   int sense() const { return m_sense; }  // +1 counter-clockwise, -1 clockwise seen from above
-  const std::vector<double>& node_radius() const { return m_r; }         // m, ns + 1
-  const std::vector<double>& chord_fraction() const { return m_xc; }     // nc + 1
-  const std::vector<double>& node_chord() const { return m_chord; }      // m, ns + 1
+  const std::vector<double>& node_radius() const { return m_r; }      // m, ns + 1
+  const std::vector<double>& chord_fraction() const { return m_xc; }  // nc + 1
+  const std::vector<double>& node_chord() const { return m_chord; }   // m, ns + 1
   // Radius (m) and chord (m) at the middle of spanwise strip j.
   double strip_radius(int j) const { return 0.5 * (m_r[j] + m_r[j + 1]); }
   double strip_chord(int j) const { return 0.5 * (m_chord[j] + m_chord[j + 1]); }
@@ -47,8 +47,9 @@ class BladeGeometry {
   // Node positions (m) and velocities relative to the rotating blade frame (m/s: pitch rate and
   // elastic motion) in B, for pitch angle theta (rad) at the bearing and its rate (rad/s).
   // deflections: empty (rigid) or one per spanwise node.
-  void build(double pitch_rad, double pitch_rate_rad_s, std::span<const StationDeflection> deflections,
-             std::vector<Vec3>& x, std::vector<Vec3>& v) const;
+  void build(double pitch_rad, double pitch_rate_rad_s,
+             std::span<const StationDeflection> deflections, std::vector<Vec3>& x,
+             std::vector<Vec3>& v) const;
 
  private:
   int m_nc = 0, m_ns = 0, m_sense = 1;

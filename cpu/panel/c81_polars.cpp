@@ -16,7 +16,8 @@ class C81Polars final : public SectionPolars {
     for (const std::string& name : rotor.stations.airfoil) {
       const auto it = std::find_if(rotor.airfoils.begin(), rotor.airfoils.end(),
                                    [&](const AirfoilSpec& a) { return a.name == name; });
-      if (it == rotor.airfoils.end()) throw InputError("blade stations: unknown airfoil '" + name + "'");
+      if (it == rotor.airfoils.end())
+        throw InputError("blade stations: unknown airfoil '" + name + "'");
       m_station.push_back(static_cast<int>(it - rotor.airfoils.begin()));
     }
     if (m_station.size() != m_r.size())
@@ -34,7 +35,8 @@ class C81Polars final : public SectionPolars {
   double blend(double r, F f) const {
     if (r <= m_r.front()) return f(m_tables[m_station.front()]);
     if (r >= m_r.back()) return f(m_tables[m_station.back()]);
-    const std::size_t k = static_cast<std::size_t>(std::upper_bound(m_r.begin(), m_r.end(), r) - m_r.begin());
+    const std::size_t k =
+        static_cast<std::size_t>(std::upper_bound(m_r.begin(), m_r.end(), r) - m_r.begin());
     const double w = (r - m_r[k - 1]) / (m_r[k] - m_r[k - 1]);
     const int a = m_station[k - 1], b = m_station[k];
     if (a == b) return f(m_tables[a]);

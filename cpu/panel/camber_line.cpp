@@ -46,8 +46,9 @@ CamberLine::CamberLine(const std::string& designation) : m_designation(designati
   const int p = designation[1] - '0';
   const int s = designation[2] - '0';
   if (p < 1 || p > 5 || s > 1 || l < 1)
-    throw InputError("camber line '" + designation +
-                     "': 5-digit mean lines need digits 2-3 in 10..51 (normal 10-50, reflexed 21-51)");
+    throw InputError(
+        "camber line '" + designation +
+        "': 5-digit mean lines need digits 2-3 in 10..51 (normal 10-50, reflexed 21-51)");
   const FiveDigitRow& row = kFiveDigit[p - 1];
   const double cl_scale = (0.15 * l) / 0.3;  // design cl = 3 L / 20; table constants are for 0.3
   if (s == 0) {

@@ -55,7 +55,8 @@ void NearWake::release(int b, const SurfacePanels& s, const double* g, double ti
   }
   for (int k = 0; k <= m_ns; ++k) {
     // Trailing lines are spaced by the strip widths on either side.
-    const double across = k == 0 ? span[0] : (k == m_ns ? span[m_ns - 1] : 0.5 * (span[k - 1] + span[k]));
+    const double across =
+        k == 0 ? span[0] : (k == m_ns ? span[m_ns - 1] : 0.5 * (span[k - 1] + span[k]));
     // Trailing edges stay one particle each: split, the long edges of the narrow tip strips of a
     // cosine-spaced blade would become rows of particles with cores of the tip-strip width at tip
     // vortex strength, which the explicit stretching step cannot integrate at rotor time steps

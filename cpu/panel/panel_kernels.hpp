@@ -36,7 +36,7 @@ class SegmentSet {
   }
   int size() const { return static_cast<int>(m_gamma.size()); }
   SegmentArrays view() const {
-    return SegmentArrays{m_ax.data(), m_ay.data(), m_az.data(),    m_bx.data(), m_by.data(),
+    return SegmentArrays{m_ax.data(), m_ay.data(),    m_az.data(),   m_bx.data(), m_by.data(),
                          m_bz.data(), m_gamma.data(), m_core.data(), size()};
   }
   // The 8 arrays of size() values back to back (ax, ay, az, bx, by, bz, gamma, core), for uploads.

@@ -12,8 +12,7 @@ class CpuPanelKernels final : public PanelKernels {
   Backend backend() const override { return Backend::cpu; }
 
   void influence_matrix(std::span<const Vec3> points, std::span<const Vec3> normals,
-                        std::span<const double> rc, double core,
-                        std::vector<double>& a) override {
+                        std::span<const double> rc, double core, std::vector<double>& a) override {
     const long n = static_cast<long>(points.size());
     const long m = static_cast<long>(rc.size() / 12);
     a.assign(static_cast<std::size_t>(n * m), 0.0);
@@ -70,7 +69,9 @@ class CpuPanelKernels final : public PanelKernels {
 
 }  // namespace
 
-std::unique_ptr<PanelKernels> make_cpu_panel_kernels() { return std::make_unique<CpuPanelKernels>(); }
+std::unique_ptr<PanelKernels> make_cpu_panel_kernels() {
+  return std::make_unique<CpuPanelKernels>();
+}
 
 std::unique_ptr<PanelKernels> make_panel_kernels(Backend backend) {
   return backend == Backend::cuda ? make_cuda_panel_kernels() : make_cpu_panel_kernels();

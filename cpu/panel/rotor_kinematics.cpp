@@ -21,8 +21,8 @@ double RotorKinematics::azimuth(int blade, double t) const {
 }
 
 double RotorKinematics::pitch(double psi) const {
-  double th = m_pitch.collective + m_pitch.cyclic_cos * std::cos(psi) +
-              m_pitch.cyclic_sin * std::sin(psi);
+  double th =
+      m_pitch.collective + m_pitch.cyclic_cos * std::cos(psi) + m_pitch.cyclic_sin * std::sin(psi);
   for (const PitchHarmonic& h : m_pitch.higher_harmonics)
     th += h.cosine * std::cos(h.order * psi) + h.sine * std::sin(h.order * psi);
   return th;

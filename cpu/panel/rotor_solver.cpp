@@ -13,8 +13,9 @@ namespace rw::panel {
 class RotorSolver::Field final : public particles::ExternalField {
  public:
   explicit Field(PanelKernels& k) : m_k(k) {}
-  void add_velocity(const particles::ParticleArraysView& p, const particles::MutableVelocityView& out,
-                    bool want_gradient, double /*time_s*/, void* stream) override {
+  void add_velocity(const particles::ParticleArraysView& p,
+                    const particles::MutableVelocityView& out, bool want_gradient,
+                    double /*time_s*/, void* stream) override {
     m_k.add_field_at_particles(p, out, want_gradient, stream);
   }
 
@@ -95,7 +96,8 @@ void RotorSolver::place_surfaces(double t) {
   std::vector<Vec3> xb, vb;
   for (int b = 0; b < blades(); ++b) {
     const double psi = m_kinematics.azimuth(b, t);
-    m_geometry.build(m_kinematics.pitch(psi), m_kinematics.pitch_rate(psi), m_deflections[b], xb, vb);
+    m_geometry.build(m_kinematics.pitch(psi), m_kinematics.pitch_rate(psi), m_deflections[b], xb,
+                     vb);
     std::vector<Vec3> xh(xb.size()), vh(xb.size());
     for (std::size_t k = 0; k < xb.size(); ++k) {
       xh[k] = m_kinematics.to_hub(xb[k], psi);
@@ -112,7 +114,8 @@ void RotorSolver::ensure_factorised() {
   // the blade frame (lengths and the chordwise direction), to the signature.
   for (int b = 0; b < blades(); ++b) {
     const auto& e = m_near.strip_end(b);
-    for (std::size_t j = 0; j < e.size(); ++j) m_signature.push_back(norm(e[j] - m_surface[b].te[j]));
+    for (std::size_t j = 0; j < e.size(); ++j)
+      m_signature.push_back(norm(e[j] - m_surface[b].te[j]));
   }
   bool same = m_system.ready() && m_signature.size() == m_factored_signature.size();
   const double tol = 1e-12 * std::max(m_case.rotor.radius, 1.0);
@@ -155,7 +158,7 @@ void RotorSolver::compute_loads(const std::vector<Vec3>& wake_velocity,
     pressure_jumps(s, m_gamma.data() + off, dgdt.data() + off, q.data(), m_case.operating.density,
                    m_dp[b]);
     panel::section_loads(s, m_geometry, m_dp[b], m_gamma.data() + off, u_inf, m_polars.get(),
-                  m_case.operating.density, m_case.operating.speed_of_sound, m_sections[b]);
+                         m_case.operating.density, m_case.operating.speed_of_sound, m_sections[b]);
     off += s.panels();
   }
 }

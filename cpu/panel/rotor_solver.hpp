@@ -29,11 +29,11 @@ struct SolverOptions {
 };
 
 struct RotorLoads {
-  Vec3 force;          // N, hub frame, aerodynamic force on the rotor
-  Vec3 moment;         // N m, about the hub centre, hub frame
-  double thrust = 0.0; // N, along +z
-  double torque = 0.0; // N m, aerodynamic torque to be supplied by the shaft
-  double power = 0.0;  // W
+  Vec3 force;                           // N, hub frame, aerodynamic force on the rotor
+  Vec3 moment;                          // N m, about the hub centre, hub frame
+  double thrust = 0.0;                  // N, along +z
+  double torque = 0.0;                  // N m, aerodynamic torque to be supplied by the shaft
+  double power = 0.0;                   // W
   double ct = 0.0, cq = 0.0, cp = 0.0;  // T/(rho pi R^2 (Omega R)^2), Q/(.. R), P/(.. Omega R)
 };
 
@@ -43,12 +43,12 @@ RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, c
 // Wall-clock seconds spent in each part of advance(), summed over the steps (for the benchmarks'
 // share of time per kernel).
 struct StepTimings {
-  double geometry = 0.0;      // mesh, strip, particle release
-  double influence = 0.0;     // influence matrix and LU factorisation
+  double geometry = 0.0;        // mesh, strip, particle release
+  double influence = 0.0;       // influence matrix and LU factorisation
   double wake_on_blades = 0.0;  // particle + pending-line velocity at the collocation points
-  double solve_loads = 0.0;   // back-substitution, strip velocity, pressures, section loads
-  double markers = 0.0;       // field upload, marker convection
-  double particles = 0.0;     // particle engine step (with the panel field at every stage)
+  double solve_loads = 0.0;     // back-substitution, strip velocity, pressures, section loads
+  double markers = 0.0;         // field upload, marker convection
+  double particles = 0.0;       // particle engine step (with the panel field at every stage)
   double total() const {
     return geometry + influence + wake_on_blades + solve_loads + markers + particles;
   }

@@ -19,7 +19,8 @@ double seconds_since(Clock::time_point& t) {
 
 void RotorSolver::advance() {
   if (!m_engine) throw Error("RotorSolver::advance needs a particle engine for the free wake");
-  if (!(m_dt > 0.0)) throw InputError("time step: need omega > 0 and an azimuth step, or a time step");
+  if (!(m_dt > 0.0))
+    throw InputError("time step: need omega > 0 and an azimuth step, or a time step");
   auto clock = Clock::now();
   const double t = m_time;
   const Vec3 u_inf = m_kinematics.free_stream();
@@ -68,18 +69,26 @@ void RotorSolver::advance() {
   compute_loads(uw, dgdt);
   m_timings.solve_loads += seconds_since(clock);
 
-  // Field on the particles during the step: blade rings, strips, pending lines.
+  // Field on the particles during the step: blade rings, strips, pending lines. The blade and
+  // strip segments carry a core of half the local chord: a particle passing through a blade
+  // then sees a velocity gradient of at most ~Gamma / (c/2)^2, which the explicit stretching
+  // step integrates stably at rotor time steps (with the particle's own, smaller core the
+  // root-vortex particles that drift back through the disc blow up within two revolutions at
+  // 12 deg collective). The blade solution itself uses sharp segments (influence matrix,
+  // collocation points); only the particle convection sees the smoothed near field.
   SegmentSet field;
   off = 0;
   for (int b = 0; b < blades(); ++b) {
     const SurfacePanels& s = m_surface[b];
     for (int p = 0; p < s.panels(); ++p) {
       const auto c = s.ring_corners(p);
-      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + p], 0.0);
+      const double core = 0.5 * m_geometry.strip_chord(p / s.nc);
+      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + p], core);
     }
     for (int j = 0; j < s.ns; ++j) {
       const auto c = strip_corners(s.te, m_near.strip_end(b), j, s.sense);
-      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + j * s.nc + s.nc - 1], 0.0);
+      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + j * s.nc + s.nc - 1],
+                     0.5 * m_geometry.strip_chord(j));
     }
     off += s.panels();
   }

@@ -102,10 +102,10 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
   const int steps = static_cast<int>(std::lround(c.schedule.revolutions * per_rev));
   const bool hover = c.operating.free_stream == 0.0;
 
-  io::CsvWriter loads((out_dir / "loads.csv").string(),
-                      {"time_s", "azimuth_deg", "blade", "r_over_R", "dL_dr_N_per_m",
-                       "dD_dr_N_per_m", "dM_dr_N_m_per_m", "Cn", "Cm", "Cn_M2", "alpha_eff_deg",
-                       "Mach"});
+  io::CsvWriter loads(
+      (out_dir / "loads.csv").string(),
+      {"time_s", "azimuth_deg", "blade", "r_over_R", "dL_dr_N_per_m", "dD_dr_N_per_m",
+       "dM_dr_N_m_per_m", "Cn", "Cm", "Cn_M2", "alpha_eff_deg", "Mach"});
   io::CsvWriter rotor((out_dir / "rotor.csv").string(),
                       {"time_s", "azimuth_deg", "thrust_N", "torque_N_m", "power_W", "CT", "CQ",
                        "CP", "Fx_N", "Fy_N", "Fz_N", "Mx_N_m", "My_N_m", "Mz_N_m", "particles"});
@@ -136,8 +136,8 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
       for (std::size_t j = 0; j < s.section_loads(b).size(); ++j) {
         const SectionLoad& q = s.section_loads(b)[j];
         lift[j] += q.dL_dr / s.blades();
-        rows.insert(rows.end(), {t, to_deg(psib), static_cast<double>(b), q.r / R, q.dL_dr,
-                                 q.dD_dr, q.dM_dr, q.cn, q.cm, q.cn_m2, to_deg(q.alpha_eff), q.mach});
+        rows.insert(rows.end(), {t, to_deg(psib), static_cast<double>(b), q.r / R, q.dL_dr, q.dD_dr,
+                                 q.dM_dr, q.cn, q.cm, q.cn_m2, to_deg(q.alpha_eff), q.mach});
       }
     }
     lift_history.push_back(lift);
@@ -152,8 +152,7 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
       write_wake_vtp(s, (out_dir / name).string());
       pvd->add(t, (out_dir / name).string(), 1);
     }
-    if (progress)
-      progress(RunProgress{step + 1, steps, t, psi, L.ct, s.wake()->count()});
+    if (progress) progress(RunProgress{step + 1, steps, t, psi, L.ct, s.wake()->count()});
     // Periodicity: relative change of the revolution-mean CT below the tolerance.
     if (c.schedule.periodicity_tolerance > 0.0 && (step + 1) % per_rev == 0) {
       double m = 0.0;

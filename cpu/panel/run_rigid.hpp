@@ -29,8 +29,8 @@ struct RigidRunSummary {
   double figure_of_merit = std::numeric_limits<double>::quiet_NaN();  // hover only
   double thrust_N = 0.0, torque_N_m = 0.0, power_W = 0.0;
   double hub_force_N[3] = {0, 0, 0}, hub_moment_N_m[3] = {0, 0, 0};
-  std::vector<double> station_r_over_R;     // strip mid-span radii / R
-  std::vector<double> mean_lift_N_per_m;    // mean dL/dr over the last revolution and all blades
+  std::vector<double> station_r_over_R;   // strip mid-span radii / R
+  std::vector<double> mean_lift_N_per_m;  // mean dL/dr over the last revolution and all blades
   int steps = 0;
   double revolutions = 0.0;
   std::size_t particles = 0;

@@ -80,7 +80,7 @@ void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::ve
     const double cn_pot = fn / (qdyn * L.chord);
     L.alpha_eff = g.zero_lift_angle(L.r) + cn_pot / (2.0 * pi);
     const double ca = std::cos(L.alpha_eff), sa = std::sin(L.alpha_eff);
-    const Vec3 w = tc * ca + nc * sa;    // direction of the effective inflow
+    const Vec3 w = tc * ca + nc * sa;     // direction of the effective inflow
     const Vec3 lift = nc * ca - tc * sa;  // normal to it, in the section plane
     L.dL_dr = fn * ca - fc * sa;
     const double cd = polars ? polars->cd(L.r, L.alpha_eff, L.mach) : 0.0;

@@ -29,18 +29,19 @@ class SectionPolars {
 // divided by the panel area: the bound (spanwise) segment with Gamma_ij - Gamma_i-1,j is K&P's
 // Q . tau_c dGamma/dc term, the chordwise side segments with Gamma_ij - Gamma_i,j+-1 their
 // Q . tau_s dGamma/ds term, without assuming orthogonal panel edges (curved planforms) and with
-// half of each side segment's force given to each neighbouring panel (see section_loads.cpp). gamma, dgamma_dt: this blade's nc * ns values.
+// half of each side segment's force given to each neighbouring panel (see section_loads.cpp).
+// gamma, dgamma_dt: this blade's nc * ns values.
 void pressure_jumps(const SurfacePanels& s, const double* gamma, const double* dgamma_dt,
                     const Vec3* q, double rho, std::vector<double>& dp);
 
 struct SectionLoad {
-  double r = 0.0;          // m, strip mid-span radius
-  double chord = 0.0;      // m
-  double width = 0.0;      // m, spanwise width of the strip
-  double dL_dr = 0.0;      // N/m, lift normal to the effective inflow
-  double dD_dr = 0.0;      // N/m, profile drag from the table, along the effective inflow
-  double dM_dr = 0.0;      // N m/m, quarter-chord moment from the table, nose up positive
-  double cn = 0.0;         // normal force coefficient (normal to the chord)
+  double r = 0.0;      // m, strip mid-span radius
+  double chord = 0.0;  // m
+  double width = 0.0;  // m, spanwise width of the strip
+  double dL_dr = 0.0;  // N/m, lift normal to the effective inflow
+  double dD_dr = 0.0;  // N/m, profile drag from the table, along the effective inflow
+  double dM_dr = 0.0;  // N m/m, quarter-chord moment from the table, nose up positive
+  double cn = 0.0;     // normal force coefficient (normal to the chord)
   double cm = 0.0;
   double cn_m2 = 0.0;      // cn * Mach^2
   double cl = 0.0;         // lift coefficient

@@ -13,10 +13,16 @@ std::vector<double> node_distribution(Spacing spacing, int n) {
   for (int k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) / n;
     switch (spacing) {
-      case Spacing::uniform: s[k] = t; break;
+      case Spacing::uniform:
+        s[k] = t;
+        break;
       case Spacing::cosine:
-      case Spacing::root_and_tip: s[k] = 0.5 * (1.0 - std::cos(pi * t)); break;
-      case Spacing::tip: s[k] = std::sin(0.5 * pi * t); break;
+      case Spacing::root_and_tip:
+        s[k] = 0.5 * (1.0 - std::cos(pi * t));
+        break;
+      case Spacing::tip:
+        s[k] = std::sin(0.5 * pi * t);
+        break;
     }
   }
   s.front() = 0.0;

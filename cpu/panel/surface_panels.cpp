@@ -6,7 +6,8 @@ namespace rw::panel {
 
 std::array<Vec3, 4> SurfacePanels::ring_corners(int p) const {
   const int i = p % nc, j = p / nc;
-  if (sense > 0) return {ring[idx(i, j)], ring[idx(i, j + 1)], ring[idx(i + 1, j + 1)], ring[idx(i + 1, j)]};
+  if (sense > 0)
+    return {ring[idx(i, j)], ring[idx(i, j + 1)], ring[idx(i + 1, j + 1)], ring[idx(i + 1, j)]};
   return {ring[idx(i, j + 1)], ring[idx(i, j)], ring[idx(i + 1, j)], ring[idx(i + 1, j + 1)]};
 }
 

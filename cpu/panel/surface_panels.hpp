@@ -19,7 +19,7 @@ struct SurfacePanels {
   std::vector<Vec3> ring;      // ring nodes, same indexing
   // Per panel:
   std::vector<Vec3> colloc, normal, tau_c, tau_s;
-  std::vector<Vec3> body_vel;  // m/s, body velocity at the collocation point
+  std::vector<Vec3> body_vel;        // m/s, body velocity at the collocation point
   std::vector<double> area, dc, ds;  // m^2, chordwise and spanwise extents (m)
   // Per spanwise node (ns + 1): the trailing-edge ring node, the unit direction continuing the
   // last panel's chord line, and the body velocity there.

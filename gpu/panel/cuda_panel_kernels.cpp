@@ -22,8 +22,7 @@ class CudaPanelKernels final : public PanelKernels {
   Backend backend() const override { return Backend::cuda; }
 
   void influence_matrix(std::span<const Vec3> points, std::span<const Vec3> normals,
-                        std::span<const double> rc, double core,
-                        std::vector<double>& a) override {
+                        std::span<const double> rc, double core, std::vector<double>& a) override {
     const int n = static_cast<int>(points.size()), m = static_cast<int>(rc.size() / 12);
     std::vector<double> p(3 * n), q(3 * n);
     for (int i = 0; i < n; ++i)

@@ -18,7 +18,8 @@ class DeviceArray {
   DeviceArray(const DeviceArray&) = delete;
   DeviceArray& operator=(const DeviceArray&) = delete;
   DeviceArray(DeviceArray&& o) noexcept
-      : m_name(std::move(o.m_name)), m_ptr(std::exchange(o.m_ptr, nullptr)),
+      : m_name(std::move(o.m_name)),
+        m_ptr(std::exchange(o.m_ptr, nullptr)),
         m_capacity(std::exchange(o.m_capacity, 0)) {}
   ~DeviceArray() {
     if (m_ptr) cudaFree(m_ptr);
@@ -33,10 +34,12 @@ class DeviceArray {
   }
   void upload(const T* host, std::size_t n, cudaStream_t stream) {
     reserve(n);
-    if (n) RW_CUDA_CHECK(cudaMemcpyAsync(m_ptr, host, n * sizeof(T), cudaMemcpyHostToDevice, stream));
+    if (n)
+      RW_CUDA_CHECK(cudaMemcpyAsync(m_ptr, host, n * sizeof(T), cudaMemcpyHostToDevice, stream));
   }
   void download(T* host, std::size_t n, cudaStream_t stream) const {
-    if (n) RW_CUDA_CHECK(cudaMemcpyAsync(host, m_ptr, n * sizeof(T), cudaMemcpyDeviceToHost, stream));
+    if (n)
+      RW_CUDA_CHECK(cudaMemcpyAsync(host, m_ptr, n * sizeof(T), cudaMemcpyDeviceToHost, stream));
   }
   T* get() const { return m_ptr; }
   const std::string& name() const { return m_name; }

@@ -50,8 +50,9 @@ __global__ void segment_field_kernel(const double* __restrict__ seg, int ns, con
       for (int q = 0; q < 8; ++q) tile[q * bs + threadIdx.x] = seg[q * ns + start + threadIdx.x];
     __syncthreads();
     if (i < n) {
-      const SegmentArrays s{tile,          tile + bs,     tile + 2 * bs, tile + 3 * bs,
-                            tile + 4 * bs, tile + 5 * bs, tile + 6 * bs, tile + 7 * bs, cnt};
+      const SegmentArrays s{tile,          tile + bs,     tile + 2 * bs,
+                            tile + 3 * bs, tile + 4 * bs, tile + 5 * bs,
+                            tile + 6 * bs, tile + 7 * bs, cnt};
       if (want_grad) {
         double gt[9];
         acc += segments_velocity_gradient_at(s, p, core, gt);
@@ -74,8 +75,9 @@ __global__ void segment_velocity_kernel(const double* __restrict__ seg, int ns,
                                         const double* __restrict__ pts, int n, double* out) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  const SegmentArrays s{seg,          seg + ns,     seg + 2 * ns, seg + 3 * ns,
-                        seg + 4 * ns, seg + 5 * ns, seg + 6 * ns, seg + 7 * ns, ns};
+  const SegmentArrays s{seg,          seg + ns,     seg + 2 * ns,
+                        seg + 3 * ns, seg + 4 * ns, seg + 5 * ns,
+                        seg + 6 * ns, seg + 7 * ns, ns};
   const Vec3 u = segments_velocity_at(s, Vec3{pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]}, 0.0);
   out[3 * i] = u.x;
   out[3 * i + 1] = u.y;

@@ -19,10 +19,10 @@ inline Case caradonna_tung(double collective_deg, int nc, int ns, double dpsi_de
   c.rotor.root_cutout = 0.2 * 1.143;
   c.rotor.precone = 0.5 * deg;
   c.rotor.pitch_axis = 0.25;
-  c.rotor.airfoils.push_back(AirfoilSpec{
-      .name = "naca0012",
-      .table = std::string(RW_SOURCE_DIR) + "/cases/airfoils/NACA0012_paraglidyn.C81",
-      .camber_line = "0012"});
+  c.rotor.airfoils.push_back(
+      AirfoilSpec{.name = "naca0012",
+                  .table = std::string(RW_SOURCE_DIR) + "/cases/airfoils/NACA0012_paraglidyn.C81",
+                  .camber_line = "0012"});
   c.rotor.stations.r = {0.0, 1.143};
   c.rotor.stations.chord = {0.1905, 0.1905};
   c.rotor.stations.twist = {0.0, 0.0};

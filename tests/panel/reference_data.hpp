@@ -9,7 +9,9 @@
 
 namespace rw::panel::testing {
 
-inline std::string reference_dir() { return std::string(RW_SOURCE_DIR) + "/cases/reference/caradonna_tung/"; }
+inline std::string reference_dir() {
+  return std::string(RW_SOURCE_DIR) + "/cases/reference/caradonna_tung/";
+}
 
 // Measured CT by collective (deg), 1250 rpm.
 inline std::map<int, double> measured_ct() {

@@ -45,7 +45,8 @@ TEST(BackendParity, InfluenceMatrixAndSegmentVelocity) {
   EXPECT_LT(rel_l2(a_gpu, a_cpu), 1e-12);
   SegmentSet seg;
   for (int k = 0; k < 150; ++k)
-    seg.add(Vec3{d(rng), d(rng), d(rng)}, Vec3{d(rng), d(rng), d(rng)}, d(rng), 0.05 * (1 + d(rng)));
+    seg.add(Vec3{d(rng), d(rng), d(rng)}, Vec3{d(rng), d(rng), d(rng)}, d(rng),
+            0.05 * (1 + d(rng)));
   std::vector<Vec3> u_cpu(pts.size()), u_gpu(pts.size());
   cpu->segment_velocity(seg, pts, u_cpu);
   gpu->segment_velocity(seg, pts, u_gpu);

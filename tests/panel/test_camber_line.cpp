@@ -13,7 +13,8 @@ namespace {
 
 TEST(CamberLine, Naca2412ZeroLiftAngleFromThinAirfoilTheory) {
   // Thin-airfoil theory for the NACA 2412 mean line: alpha_L=0 = -2.077 deg (Anderson,
-  // Fundamentals of Aerodynamics, Example 4.6). The printed value has 4 digits: tolerance 0.002 deg.
+  // Fundamentals of Aerodynamics, Example 4.6). The printed value has 4 digits: tolerance 0.002
+  // deg.
   EXPECT_NEAR(to_deg(CamberLine("2412").zero_lift_angle()), -2.077, 0.002);
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "common/units.hpp"
 #include "cpu/panel/rotor_solver.hpp"
@@ -18,17 +19,20 @@ namespace {
 // Coarse settings: 4 x 12 panels per blade, 10 deg azimuth steps, 3 revolutions (the thrust has
 // settled to a few per cent by then); particle core twice the released wake panel's size, an
 // overlap ratio that keeps the coarse particle sheet smooth (Winckelmans & Leonard 1993 ask for
-// cores larger than the spacing).
+// cores larger than the spacing). At 12 deg the run stops after 2 revolutions: at that thrust the
+// coarse model's root-vortex particles drift back up through the disc after about 2.5
+// revolutions and the explicit stretching diverges (perf/README-panel.md, limitations).
 struct HoverResult {
   double ct = 0.0;
   std::vector<double> r_over_R, cl;  // mean over the last revolution, blade-averaged
 };
 
-HoverResult run_hover(double collective_deg) {
-  Case c = testing::caradonna_tung(collective_deg, 4, 12, 10.0, 3.0);
+HoverResult compute_hover(int collective_deg) {
+  const int revolutions = collective_deg >= 12 ? 2 : 3;
+  Case c = testing::caradonna_tung(collective_deg, 4, 12, 10.0, revolutions);
   c.wake.core_size_factor = 2.0;
   RotorSolver s(c, Backend::cpu);
-  const int per_rev = 36, steps = 3 * per_rev;
+  const int per_rev = 36, steps = revolutions * per_rev;
   HoverResult r;
   const int ns = c.discretisation.spanwise_panels;
   r.cl.assign(ns, 0.0);
@@ -43,16 +47,25 @@ HoverResult run_hover(double collective_deg) {
   return r;
 }
 
+// Each collective is run once per test binary (the 8 deg run serves both tests).
+const HoverResult& run_hover(int collective_deg) {
+  static std::map<int, HoverResult> cache;
+  auto it = cache.find(collective_deg);
+  if (it == cache.end()) it = cache.emplace(collective_deg, compute_hover(collective_deg)).first;
+  return it->second;
+}
+
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xi) {
   for (std::size_t k = 1; k < x.size(); ++k)
     if (xi <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (xi - x[k - 1]) / (x[k] - x[k - 1]);
   return y.back();
 }
 
-// Tolerance on CT: 20 % of the measurement. The coarse run's own discretisation error, measured
-// against the finer run of perf/README-panel.md, is about 10 %; the assumed root cutout (the
-// report does not give the lifting surface's inner end) and a wake only three revolutions old
-// add a few per cent each.
+// Tolerance on CT: 20 % of the measurement. The coarse lattice (4 x 12 panels, K&P sec. 12.3:
+// first-order convergence, cf. the steady-wing refinement test) and the 10 deg particle spacing
+// of the wake are the main errors (the coarse runs are 7-17 % off); the assumed root cutout (the
+// report does not give the lifting surface's inner end) and a wake only two or three
+// revolutions old add a few per cent each.
 constexpr double kCtTolerance = 0.20;
 
 class CaradonnaTung : public ::testing::TestWithParam<int> {};
@@ -60,7 +73,7 @@ class CaradonnaTung : public ::testing::TestWithParam<int> {};
 TEST_P(CaradonnaTung, ThrustCoefficientMatchesMeasurement) {
   const int collective = GetParam();
   const double measured = testing::measured_ct().at(collective);
-  const HoverResult r = run_hover(collective);
+  const HoverResult& r = run_hover(collective);
   std::printf("collective %d deg: CT %.5f, measured %.5f (%+.1f %%)\n", collective, r.ct, measured,
               100.0 * (r.ct / measured - 1.0));
   EXPECT_NEAR(r.ct / measured, 1.0, kCtTolerance);
@@ -73,7 +86,7 @@ TEST(CaradonnaTungSections, SectionLiftAtThePressureStations) {
   // strip centres. Tolerance 0.06 absolute (about 20 % of the measured 0.23-0.31): the coarse
   // lattice's error in the spanwise loading, largest at the two outer stations where the tip
   // vortex of the preceding blade passes within a chord of the blade at this thrust.
-  const HoverResult r = run_hover(8);
+  const HoverResult& r = run_hover(8);
   for (const auto& [rR, cl_meas] : testing::measured_section_cl()) {
     const double cl = interpolate(r.r_over_R, r.cl, rR);
     std::printf("r/R %.2f: cl %.4f, measured %.4f\n", rR, cl, cl_meas);

@@ -46,8 +46,7 @@ TEST(BladeGeometry, RigidDeflectionMovesAndTurnsTheMesh) {
   std::vector<Vec3> x0, v0, x1, v1;
   g.build(0.1, 0.0, {}, x0, v0);
   const Vec3 d{0.01, -0.02, 0.03}, rot{0.05, 0.0, 0.0}, vel{1.0, 2.0, 3.0}, w{0.0, 0.0, 4.0};
-  std::vector<StationDeflection> defl(g.spanwise_panels() + 1,
-                                      StationDeflection{d, rot, vel, w});
+  std::vector<StationDeflection> defl(g.spanwise_panels() + 1, StationDeflection{d, rot, vel, w});
   g.build(0.1, 0.0, defl, x1, v1);
   const int nc = g.chordwise_panels();
   for (int j = 0; j <= g.spanwise_panels(); ++j)
@@ -66,8 +65,9 @@ TEST(RotorKinematics, PitchHarmonicsAndRate) {
   c.operating.pitch = PitchControl{0.1, 0.02, -0.03, {PitchHarmonic{3, 0.004, 0.005}}};
   const RotorKinematics k(c, 0.0);
   const double psi = 0.7;
-  EXPECT_NEAR(k.pitch(psi), 0.1 + 0.02 * std::cos(psi) - 0.03 * std::sin(psi) +
-                                0.004 * std::cos(3 * psi) + 0.005 * std::sin(3 * psi),
+  EXPECT_NEAR(k.pitch(psi),
+              0.1 + 0.02 * std::cos(psi) - 0.03 * std::sin(psi) + 0.004 * std::cos(3 * psi) +
+                  0.005 * std::sin(3 * psi),
               1e-15);
   // Rate by central differences in time (psi = Omega t): step 1e-6 rad, error ~1e-10.
   const double h = 1e-6;

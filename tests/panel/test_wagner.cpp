@@ -21,8 +21,8 @@ constexpr double kAspect = 40.0, kAlpha = 3.0 * deg, kSpeed = 10.0, kChord = 1.0
 
 Case wagner_wing() {
   // Uniform spanwise panels one chord wide: the mid-span section is far from the tips.
-  Case c = testing::wing_case(kAspect * kChord, [](double) { return kChord; }, 4, 40, kAlpha,
-                              kSpeed, Spacing::uniform);
+  Case c = testing::wing_case(
+      kAspect * kChord, [](double) { return kChord; }, 4, 40, kAlpha, kSpeed, Spacing::uniform);
   return c;
 }
 
@@ -59,7 +59,8 @@ TEST(ImpulsiveStart, MidSpanLiftFollowsWagnersFunction) {
     const double s = k * ds;
     if (s < 3.0) continue;
     EXPECT_NEAR(r[k], wagner(s), 0.06) << "s = " << s;
-    if (std::fmod(s, 4.0) == 0.0) std::printf("s %.1f  cl/cl_ss %.4f  Wagner %.4f\n", s, r[k], wagner(s));
+    if (std::fmod(s, 4.0) == 0.0)
+      std::printf("s %.1f  cl/cl_ss %.4f  Wagner %.4f\n", s, r[k], wagner(s));
   }
   // Monotonic build-up after the start.
   for (std::size_t k = static_cast<std::size_t>(3.0 / ds) + 1; k < r.size(); ++k)

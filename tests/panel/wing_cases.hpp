@@ -40,21 +40,24 @@ inline Case wing_case(double span, std::function<double(double)> chord_at, int n
   return c;
 }
 
-inline Case rectangular_wing(double aspect_ratio, int nc, int ns, double alpha, double speed = 10.0) {
+inline Case rectangular_wing(double aspect_ratio, int nc, int ns, double alpha,
+                             double speed = 10.0) {
   const double chord = 1.0;
-  return wing_case(aspect_ratio * chord, [=](double) { return chord; }, nc, ns, alpha, speed);
+  return wing_case(
+      aspect_ratio * chord, [=](double) { return chord; }, nc, ns, alpha, speed);
 }
 
 // Elliptic planform with root chord c0 (area pi b c0 / 4, aspect ratio 4 b / (pi c0)).
 inline Case elliptic_wing(double aspect_ratio, int nc, int ns, double alpha, double speed = 10.0) {
   const double c0 = 1.0;
   const double span = aspect_ratio * pi * c0 / 4.0;
-  return wing_case(span,
-                   [=](double r) {
-                     const double e = 2.0 * r / span - 1.0;
-                     return c0 * std::sqrt(std::max(0.0, 1.0 - e * e));
-                   },
-                   nc, ns, alpha, speed);
+  return wing_case(
+      span,
+      [=](double r) {
+        const double e = 2.0 * r / span - 1.0;
+        return c0 * std::sqrt(std::max(0.0, 1.0 - e * e));
+      },
+      nc, ns, alpha, speed);
 }
 
 }  // namespace rw::panel::testing
