@@ -31,10 +31,13 @@ void NearWake::start_markers_from_strip_ends() {
   m_has_markers = true;
 }
 
-void NearWake::add_pending(SegmentSet& segments) const {
+void NearWake::add_pending(SegmentSet& segments, const std::vector<double>* core_per_strip) const {
   for (const auto& blade : m_pending)
-    for (const Pending& p : blade)
-      if (p.gamma != 0.0) segments.add(p.a, p.b, p.gamma, p.core);
+    for (std::size_t j = 0; j < blade.size(); ++j) {
+      const Pending& p = blade[j];
+      if (p.gamma != 0.0)
+        segments.add(p.a, p.b, p.gamma, core_per_strip ? (*core_per_strip)[j] : p.core);
+    }
 }
 
 }  // namespace rw::panel

@@ -59,8 +59,10 @@ class NearWake {
   // strengths of the previous step te_gamma_prev (ns values). No-op before markers exist.
   void release(int blade, const SurfacePanels& s, const double* te_gamma_prev, double time_s,
                particles::ParticleArrays& out);
-  // Pending near edges of the latest release, as sharp segments (see release()).
-  void add_pending(SegmentSet& segments) const;
+  // Pending near edges of the latest release, as sharp segments (see release()), or with core
+  // core_per_strip[j] (m) where given (the particles' field: same core as the strip's far edge
+  // that the pending line cancels).
+  void add_pending(SegmentSet& segments, const std::vector<double>* core_per_strip = nullptr) const;
   // Markers of the next step: the strip ends now, to be convected by the caller.
   std::vector<std::vector<Vec3>>& markers() { return m_markers; }
   void start_markers_from_strip_ends();

@@ -9,6 +9,8 @@
 namespace rw::panel {
 namespace {
 using Clock = std::chrono::steady_clock;
+// Core of the blade, strip and pending segments in the field on the particles, in local chords.
+constexpr double kFieldCoreChords = 0.25;
 double seconds_since(Clock::time_point& t) {
   const Clock::time_point now = Clock::now();
   const double s = std::chrono::duration<double>(now - t).count();
@@ -74,25 +76,30 @@ void RotorSolver::advance() {
   // then sees a velocity gradient of at most ~Gamma / (c/2)^2, which the explicit stretching
   // step integrates stably at rotor time steps (with the particle's own, smaller core the
   // root-vortex particles that drift back through the disc blow up within two revolutions at
-  // 12 deg collective). The blade solution itself uses sharp segments (influence matrix,
-  // collocation points); only the particle convection sees the smoothed near field.
+  // 12 deg collective). Rings, strips and pending lines of a strip share that core, so that the
+  // segments which cancel in the sharp lattice (shared ring edges, trailing edge, strip far edge
+  // against pending line) cancel in the field too. The blade solution itself uses sharp segments
+  // (influence matrix, collocation points); only the particle convection sees the smoothed field.
   SegmentSet field;
   off = 0;
   for (int b = 0; b < blades(); ++b) {
     const SurfacePanels& s = m_surface[b];
     for (int p = 0; p < s.panels(); ++p) {
       const auto c = s.ring_corners(p);
-      const double core = 0.5 * m_geometry.strip_chord(p / s.nc);
+      const double core = kFieldCoreChords * m_geometry.strip_chord(p / s.nc);
       field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + p], core);
     }
     for (int j = 0; j < s.ns; ++j) {
       const auto c = strip_corners(s.te, m_near.strip_end(b), j, s.sense);
       field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + j * s.nc + s.nc - 1],
-                     0.5 * m_geometry.strip_chord(j));
+                     kFieldCoreChords * m_geometry.strip_chord(j));
     }
     off += s.panels();
   }
-  m_near.add_pending(field);
+  std::vector<double> strip_core(m_geometry.spanwise_panels());
+  for (int j = 0; j < m_geometry.spanwise_panels(); ++j)
+    strip_core[j] = kFieldCoreChords * m_geometry.strip_chord(j);
+  m_near.add_pending(field, &strip_core);
   m_kernels->set_field_segments(field);
 
   // Markers: the strip ends, convected with the local velocity over the step (forward Euler).

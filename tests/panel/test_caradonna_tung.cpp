@@ -19,16 +19,14 @@ namespace {
 // Coarse settings: 4 x 12 panels per blade, 10 deg azimuth steps, 3 revolutions (the thrust has
 // settled to a few per cent by then); particle core twice the released wake panel's size, an
 // overlap ratio that keeps the coarse particle sheet smooth (Winckelmans & Leonard 1993 ask for
-// cores larger than the spacing). At 12 deg the run stops after 2 revolutions: at that thrust the
-// coarse model's root-vortex particles drift back up through the disc after about 2.5
-// revolutions and the explicit stretching diverges (perf/README-panel.md, limitations).
+// cores larger than the spacing).
 struct HoverResult {
   double ct = 0.0;
   std::vector<double> r_over_R, cl;  // mean over the last revolution, blade-averaged
 };
 
 HoverResult compute_hover(int collective_deg) {
-  const int revolutions = collective_deg >= 12 ? 2 : 3;
+  const int revolutions = 3;
   Case c = testing::caradonna_tung(collective_deg, 4, 12, 10.0, revolutions);
   c.wake.core_size_factor = 2.0;
   RotorSolver s(c, Backend::cpu);
@@ -64,8 +62,8 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 // Tolerance on CT: 25 % of the measurement. The largest error of these short coarse runs is the
 // age of the wake: after 3 revolutions it has travelled only ~0.6 R below the disc at 5 deg
 // (inflow ~5 m/s) and ~0.9 R at 8 deg, so the induced inflow is not yet fully developed and CT
-// comes out high, most at the lowest thrust (observed +24 % at 5 deg, +7 % at 8 deg, +14 % at
-// 12 deg after 2 revolutions). The coarse lattice (first-order convergence, cf. the steady-wing
+// comes out high, most at the lowest thrust (observed +24 % at 5 deg, +7 % at 8 deg, +8 % at
+// 12 deg). The coarse lattice (first-order convergence, cf. the steady-wing
 // refinement test) and the assumed root cutout add a few per cent. perf/README-panel.md gives
 // the longer, finer run.
 constexpr double kCtTolerance = 0.25;

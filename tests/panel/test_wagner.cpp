@@ -47,39 +47,43 @@ std::vector<double> lift_ratio(double ds, double s_end) {
 }
 
 TEST(ImpulsiveStart, MidSpanLiftFollowsWagnersFunction) {
-  // Tolerance 0.06 on the normalised lift for s >= 3 (after the added-mass impulse of the start,
-  // which Wagner's circulatory function leaves out, and the first steps, where the first-order
-  // time discretisation adds most: next test). A finite wing's lift, normalised by its own
+  // Tolerance 0.07 on the normalised lift for s >= 4 (after the start transient: the added-mass
+  // impulse, which Wagner's circulatory function leaves out, and its first-order tail in the
+  // backward-difference dGamma/dt). A finite wing's lift, normalised by its own
   // steady value, rises faster than Wagner's 2D function because its trailing-vortex downwash
-  // builds up over s ~ 2 b / c (Jones 1940): at this aspect ratio the excess is 0.03-0.05,
-  // halving from A = 16 to A = 40; the time step adds ~0.01 at s = 4 (next test).
-  const double ds = 0.25;
+  // builds up over s ~ 2 b / c (Jones 1940). The excess shrinks with the aspect ratio as it
+  // should: at s = 8 it is 0.057 at A = 20, 0.026 at A = 80 (same settings, ds = 0.5); A = 40
+  // lies between, and the time step adds < 0.004 (next test). ds = 0.5: 4 particles per shed
+  // edge (spacing ~ the streamwise row spacing), a few thousand particles in all.
+  const double ds = 0.5;
   const std::vector<double> r = lift_ratio(ds, 12.0);
   for (std::size_t k = 0; k < r.size(); ++k) {
     const double s = k * ds;
-    if (s < 3.0) continue;
-    EXPECT_NEAR(r[k], wagner(s), 0.06) << "s = " << s;
+    if (s < 4.0) continue;
+    EXPECT_NEAR(r[k], wagner(s), 0.07) << "s = " << s;
     if (std::fmod(s, 4.0) == 0.0)
       std::printf("s %.1f  cl/cl_ss %.4f  Wagner %.4f\n", s, r[k], wagner(s));
   }
   // Monotonic build-up after the start.
-  for (std::size_t k = static_cast<std::size_t>(3.0 / ds) + 1; k < r.size(); ++k)
+  for (std::size_t k = static_cast<std::size_t>(4.0 / ds) + 1; k < r.size(); ++k)
     EXPECT_GT(r[k], r[k - 1] - 1e-4) << "s = " << k * ds;
 }
 
 TEST(ImpulsiveStart, LiftAtFixedTimeConvergesWithTheTimeStep) {
   // The first particles sit between the strip end (eps U dt behind the trailing edge) and the
-  // convected markers, so the wake and the lift converge as dt -> 0: the difference to Wagner's
-  // function at s = 4 must shrink from ds = 1 to 0.5 to 0.25 (a first-order scheme halves it).
-  double err[3];
+  // convected markers, so the wake and the lift converge as dt -> 0: the change of the lift at
+  // s = 4 from ds = 1 to 0.5 to 0.25 must shrink, at an observed order above 0.5 (the scheme is
+  // first order in dt: backward-difference dGamma/dt, Euler markers; 1 expected, more where the
+  // error constant changes sign).
+  double r4[3];
   const double ds[3] = {1.0, 0.5, 0.25};
   for (int k = 0; k < 3; ++k) {
-    const std::vector<double> r = lift_ratio(ds[k], 4.0);
-    err[k] = std::abs(r.back() - wagner(4.0));
-    std::printf("ds %.2f: cl/cl_ss(4) - Wagner = %.4f\n", ds[k], r.back() - wagner(4.0));
+    r4[k] = lift_ratio(ds[k], 4.0).back();
+    std::printf("ds %.2f: cl/cl_ss(4) %.5f, Wagner %.5f\n", ds[k], r4[k], wagner(4.0));
   }
-  EXPECT_LT(err[1], err[0]);
-  EXPECT_LT(err[2], err[1]);
+  const double d1 = std::abs(r4[1] - r4[0]), d2 = std::abs(r4[2] - r4[1]);
+  EXPECT_LT(d2, d1);
+  EXPECT_GT(std::log2(d1 / d2), 0.5);
 }
 
 }  // namespace
