@@ -16,17 +16,18 @@
 namespace rw::panel {
 namespace {
 
-// Coarse settings: 4 x 12 panels per blade, 10 deg azimuth steps, 3 revolutions (the thrust has
-// settled to a few per cent by then); particle core twice the released wake panel's size, an
-// overlap ratio that keeps the coarse particle sheet smooth (Winckelmans & Leonard 1993 ask for
-// cores larger than the spacing).
+// Coarse settings: 4 x 12 panels per blade, 10 deg azimuth steps, 3 revolutions (4 at 5 deg; the
+// thrust has settled to a few per cent by then); particle core twice the released wake panel's
+// size, an overlap ratio that keeps the coarse particle sheet smooth (Winckelmans & Leonard 1993
+// ask for cores larger than the spacing).
 struct HoverResult {
   double ct = 0.0;
   std::vector<double> r_over_R, cl;  // mean over the last revolution, blade-averaged
 };
 
 HoverResult compute_hover(int collective_deg) {
-  const int revolutions = 3;
+  // The wake of the lowest thrust develops slowest (inflow ~5 m/s at 5 deg): one revolution more.
+  const int revolutions = collective_deg <= 5 ? 4 : 3;
   Case c = testing::caradonna_tung(collective_deg, 4, 12, 10.0, revolutions);
   c.wake.core_size_factor = 2.0;
   RotorSolver s(c, Backend::cpu);
@@ -62,16 +63,13 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 // Tolerance on CT: 25 % of the measurement. The largest error of these short coarse runs is the
 // age of the wake: after 3 revolutions it has travelled only ~0.6 R below the disc at 5 deg
 // (inflow ~5 m/s) and ~0.9 R at 8 deg, so the induced inflow is not yet fully developed and CT
-// comes out high, most at the lowest thrust (observed +24 % at 5 deg, +7 % at 8 deg, +8 % at
-// 12 deg). The coarse lattice (first-order convergence, cf. the steady-wing
-// refinement test) and the assumed root cutout add a few per cent. perf/README-panel.md gives
-// the longer, finer run.
+// comes out high, most at the lowest thrust (observed after 3 revolutions: +24 % at 5 deg, +7 %
+// at 8 deg, +8 % at 12 deg; 5 deg therefore runs a fourth revolution: +18 %). The coarse lattice
+// (first-order convergence, cf. the steady-wing refinement test) and the assumed root cutout add a
+// few per cent. perf/README-panel.md gives the longer, finer run.
 constexpr double kCtTolerance = 0.25;
 
-class CaradonnaTung : public ::testing::TestWithParam<int> {};
-
-TEST_P(CaradonnaTung, ThrustCoefficientMatchesMeasurement) {
-  const int collective = GetParam();
+void check_ct(int collective) {
   const double measured = testing::measured_ct().at(collective);
   const HoverResult& r = run_hover(collective);
   std::printf("collective %d deg: CT %.5f, measured %.5f (%+.1f %%)\n", collective, r.ct, measured,
@@ -79,13 +77,15 @@ TEST_P(CaradonnaTung, ThrustCoefficientMatchesMeasurement) {
   EXPECT_NEAR(r.ct / measured, 1.0, kCtTolerance);
 }
 
-INSTANTIATE_TEST_SUITE_P(Collectives, CaradonnaTung, ::testing::Values(5, 8, 12));
+TEST(CaradonnaTung, ThrustCoefficientAt5Deg) { check_ct(5); }
+TEST(CaradonnaTung, ThrustCoefficientAt12Deg) { check_ct(12); }
 
-TEST(CaradonnaTungSections, SectionLiftAtThePressureStations) {
+TEST(CaradonnaTung, ThrustAndSectionLiftAt8Deg) {
+  check_ct(8);
   // Section lift coefficient at r/R = 0.50, 0.68, 0.80, 0.89, 0.96 (8 deg), interpolated between
   // strip centres. Tolerance 0.06 absolute (about 20 % of the measured 0.23-0.31): the coarse
-  // lattice's error in the spanwise loading, largest at the two outer stations where the tip
-  // vortex of the preceding blade passes within a chord of the blade at this thrust.
+  // lattice's error in the spanwise loading, largest at the outer stations where the tip vortex
+  // of the preceding blade passes within a chord of the blade at this thrust.
   const HoverResult& r = run_hover(8);
   for (const auto& [rR, cl_meas] : testing::measured_section_cl()) {
     const double cl = interpolate(r.r_over_R, r.cl, rR);
