@@ -1,0 +1,54 @@
+// The rotor solver's step API: symmetry of a hover solution, forward-flight kinematics in the
+// section Mach number, and the refactorisation policy of the influence matrix.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/units.hpp"
+#include "cpu/panel/rotor_solver.hpp"
+#include "tests/panel/caradonna_tung_case.hpp"
+
+namespace rw::panel {
+namespace {
+
+TEST(RotorSolver, HoverBladesCarryEqualLoads) {
+  // Two blades 180 deg apart in hover see the same flow: equal section loads. The particle arrays
+  // are FP32 and the wake is summed in a fixed but blade-dependent order, so the loads agree to
+  // ~1e-6 relative; tolerance 1e-4 of the largest section lift.
+  const Case c = testing::caradonna_tung(8.0, 3, 8, 15.0, 1.0);
+  RotorSolver s(c, Backend::cpu);
+  for (int k = 0; k < 12; ++k) s.advance();
+  double lmax = 0.0;
+  for (const SectionLoad& q : s.section_loads(0)) lmax = std::max(lmax, std::abs(q.dL_dr));
+  for (std::size_t j = 0; j < s.section_loads(0).size(); ++j)
+    EXPECT_NEAR(s.section_loads(0)[j].dL_dr, s.section_loads(1)[j].dL_dr, 1e-4 * lmax) << j;
+  EXPECT_EQ(s.factorisations(), 1);  // rigid hover: the matrix never changes
+  EXPECT_GT(s.rotor_loads().thrust, 0.0);
+}
+
+TEST(RotorSolver, ForwardFlightMachNumbersAndRefactorisation) {
+  // mu = 0.15, shaft 5 deg forward: at the step where blade 0 is at psi = 90 deg (advancing) and
+  // blade 1 at 270 deg, the section Mach numbers from the kinematic velocity normal to the span
+  // differ by 2 U cos(alpha_s) / a (Omega r +- U cos(alpha_s) sin psi; the precone's 0.5 deg and
+  // the pitch change the normal projection by < 1e-4 relative). Tolerance 1e-3 absolute in Mach.
+  Case c = testing::caradonna_tung(8.0, 3, 8, 15.0, 1.0);
+  const double U = 0.15 * c.operating.omega * c.rotor.radius;
+  c.operating.free_stream = U;
+  c.operating.shaft_angle = -5.0 * deg;
+  c.operating.pitch.cyclic_sin = -2.0 * deg;
+  RotorSolver s(c, Backend::cpu);
+  for (int k = 0; k < 7; ++k) s.advance();  // load azimuth of step 6: 90 deg
+  ASSERT_NEAR(std::fmod(s.azimuth(0), 2 * pi), pi / 2, 1e-12);
+  const auto& adv = s.section_loads(0);
+  const auto& ret = s.section_loads(1);
+  for (std::size_t j = 0; j < adv.size(); ++j)
+    EXPECT_NEAR(adv[j].mach - ret[j].mach,
+                2.0 * U * std::cos(5.0 * deg) / c.operating.speed_of_sound, 1e-3)
+        << j;
+  // Cyclic pitch changes the blades' geometry in the rotating frame every step.
+  EXPECT_EQ(s.factorisations(), 7);
+  EXPECT_TRUE(std::isfinite(s.rotor_loads().thrust));
+}
+
+}  // namespace
+}  // namespace rw::panel
