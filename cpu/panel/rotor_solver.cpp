@@ -1,6 +1,7 @@
 #include "cpu/panel/rotor_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -12,15 +13,20 @@ namespace rw::panel {
 // field (same backend as the engine: the kernels read the engine's arrays in place).
 class RotorSolver::Field final : public particles::ExternalField {
  public:
-  explicit Field(PanelKernels& k) : m_k(k) {}
+  Field(PanelKernels& k, StepTimings& t) : m_k(k), m_t(t) {}
   void add_velocity(const particles::ParticleArraysView& p,
                     const particles::MutableVelocityView& out, bool want_gradient,
                     double /*time_s*/, void* stream) override {
+    // Host wall time of the call (on the CUDA backend the launch is asynchronous: its time then
+    // shows up in the engine's next synchronisation instead).
+    const auto t0 = std::chrono::steady_clock::now();
     m_k.add_field_at_particles(p, out, want_gradient, stream);
+    m_t.panel_field += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
  private:
   PanelKernels& m_k;
+  StepTimings& m_t;
 };
 
 RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, const Case& c) {
@@ -69,7 +75,7 @@ RotorSolver::RotorSolver(const Case& c, std::unique_ptr<PanelKernels> kernels,
   m_surface.resize(nb);
   m_dp.assign(nb, {});
   m_sections.assign(nb, {});
-  m_field = std::make_unique<Field>(*m_kernels);
+  m_field = std::make_unique<Field>(*m_kernels, m_timings);
   if (m_engine) m_engine->set_external_field(m_field.get());
 }
 

@@ -49,6 +49,7 @@ struct StepTimings {
   double solve_loads = 0.0;     // back-substitution, strip velocity, pressures, section loads
   double markers = 0.0;         // field upload, marker convection
   double particles = 0.0;       // particle engine step (with the panel field at every stage)
+  double panel_field = 0.0;     // of which: the panel/strip field at the particles (all stages)
   double total() const {
     return geometry + influence + wake_on_blades + solve_loads + markers + particles;
   }

@@ -46,6 +46,7 @@ void BM_CaradonnaTungStep(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(n0 + s.wake()->count()) / 2.0;
   state.counters["s_per_rev"] = total / steps * steps_per_rev;
   state.counters["share_particles"] = (t1.particles - t0.particles) / total;
+  state.counters["share_panel_field"] = (t1.panel_field - t0.panel_field) / total;
   state.counters["share_wake_on_blades"] = (t1.wake_on_blades - t0.wake_on_blades) / total;
   state.counters["share_markers"] = (t1.markers - t0.markers) / total;
   state.counters["share_influence"] = (t1.influence - t0.influence) / total;
