@@ -1,6 +1,7 @@
 #include "cpu/panel/rotor_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -12,14 +13,20 @@ namespace rw::panel {
 // field (same backend as the engine: the kernels read the engine's arrays in place).
 class RotorSolver::Field final : public particles::ExternalField {
  public:
-  explicit Field(PanelKernels& k) : m_k(k) {}
-  void add_velocity(const particles::ParticleArraysView& p, const particles::MutableVelocityView& out,
-                    bool want_gradient, double /*time_s*/, void* stream) override {
+  Field(PanelKernels& k, StepTimings& t) : m_k(k), m_t(t) {}
+  void add_velocity(const particles::ParticleArraysView& p,
+                    const particles::MutableVelocityView& out, bool want_gradient,
+                    double /*time_s*/, void* stream) override {
+    // Host wall time of the call (on the CUDA backend the launch is asynchronous: its time then
+    // shows up in the engine's next synchronisation instead).
+    const auto t0 = std::chrono::steady_clock::now();
     m_k.add_field_at_particles(p, out, want_gradient, stream);
+    m_t.panel_field += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
  private:
   PanelKernels& m_k;
+  StepTimings& m_t;
 };
 
 RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, const Case& c) {
@@ -68,7 +75,7 @@ RotorSolver::RotorSolver(const Case& c, std::unique_ptr<PanelKernels> kernels,
   m_surface.resize(nb);
   m_dp.assign(nb, {});
   m_sections.assign(nb, {});
-  m_field = std::make_unique<Field>(*m_kernels);
+  m_field = std::make_unique<Field>(*m_kernels, m_timings);
   if (m_engine) m_engine->set_external_field(m_field.get());
 }
 
@@ -95,7 +102,8 @@ void RotorSolver::place_surfaces(double t) {
   std::vector<Vec3> xb, vb;
   for (int b = 0; b < blades(); ++b) {
     const double psi = m_kinematics.azimuth(b, t);
-    m_geometry.build(m_kinematics.pitch(psi), m_kinematics.pitch_rate(psi), m_deflections[b], xb, vb);
+    m_geometry.build(m_kinematics.pitch(psi), m_kinematics.pitch_rate(psi), m_deflections[b], xb,
+                     vb);
     std::vector<Vec3> xh(xb.size()), vh(xb.size());
     for (std::size_t k = 0; k < xb.size(); ++k) {
       xh[k] = m_kinematics.to_hub(xb[k], psi);
@@ -112,7 +120,8 @@ void RotorSolver::ensure_factorised() {
   // the blade frame (lengths and the chordwise direction), to the signature.
   for (int b = 0; b < blades(); ++b) {
     const auto& e = m_near.strip_end(b);
-    for (std::size_t j = 0; j < e.size(); ++j) m_signature.push_back(norm(e[j] - m_surface[b].te[j]));
+    for (std::size_t j = 0; j < e.size(); ++j)
+      m_signature.push_back(norm(e[j] - m_surface[b].te[j]));
   }
   bool same = m_system.ready() && m_signature.size() == m_factored_signature.size();
   const double tol = 1e-12 * std::max(m_case.rotor.radius, 1.0);
@@ -155,7 +164,7 @@ void RotorSolver::compute_loads(const std::vector<Vec3>& wake_velocity,
     pressure_jumps(s, m_gamma.data() + off, dgdt.data() + off, q.data(), m_case.operating.density,
                    m_dp[b]);
     panel::section_loads(s, m_geometry, m_dp[b], m_gamma.data() + off, u_inf, m_polars.get(),
-                  m_case.operating.density, m_case.operating.speed_of_sound, m_sections[b]);
+                         m_case.operating.density, m_case.operating.speed_of_sound, m_sections[b]);
     off += s.panels();
   }
 }

@@ -29,16 +29,31 @@ struct SolverOptions {
 };
 
 struct RotorLoads {
-  Vec3 force;          // N, hub frame, aerodynamic force on the rotor
-  Vec3 moment;         // N m, about the hub centre, hub frame
-  double thrust = 0.0; // N, along +z
-  double torque = 0.0; // N m, aerodynamic torque to be supplied by the shaft
-  double power = 0.0;  // W
+  Vec3 force;                           // N, hub frame, aerodynamic force on the rotor
+  Vec3 moment;                          // N m, about the hub centre, hub frame
+  double thrust = 0.0;                  // N, along +z
+  double torque = 0.0;                  // N m, aerodynamic torque to be supplied by the shaft
+  double power = 0.0;                   // W
   double ct = 0.0, cq = 0.0, cp = 0.0;  // T/(rho pi R^2 (Omega R)^2), Q/(.. R), P/(.. Omega R)
 };
 
 // Rotor totals from section loads (sum over strips of force and moment per unit span times width).
 RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, const Case& c);
+
+// Wall-clock seconds spent in each part of advance(), summed over the steps (for the benchmarks'
+// share of time per kernel).
+struct StepTimings {
+  double geometry = 0.0;        // mesh, strip, particle release
+  double influence = 0.0;       // influence matrix and LU factorisation
+  double wake_on_blades = 0.0;  // particle + pending-line velocity at the collocation points
+  double solve_loads = 0.0;     // back-substitution, strip velocity, pressures, section loads
+  double markers = 0.0;         // field upload, marker convection
+  double particles = 0.0;       // particle engine step (with the panel field at every stage)
+  double panel_field = 0.0;     // of which: the panel/strip field at the particles (all stages)
+  double total() const {
+    return geometry + influence + wake_on_blades + solve_loads + markers + particles;
+  }
+};
 
 class RotorSolver {
  public:
@@ -70,6 +85,7 @@ class RotorSolver {
   double dt() const { return m_dt; }
   int steps() const { return m_steps; }
   int factorisations() const { return m_system.factorisations(); }
+  const StepTimings& timings() const { return m_timings; }
   double azimuth(int blade) const { return m_kinematics.azimuth(blade, m_load_time); }
 
   const std::vector<SectionLoad>& section_loads(int blade) const { return m_sections[blade]; }
@@ -106,6 +122,7 @@ class RotorSolver {
   std::vector<double> m_gamma, m_gamma_prev;
   std::vector<std::vector<double>> m_dp;
   std::vector<std::vector<SectionLoad>> m_sections;
+  StepTimings m_timings;
   double m_time = 0.0, m_load_time = 0.0, m_dt = 0.0;
   int m_steps = 0;
 };

@@ -1,15 +1,29 @@
 // One unsteady time step of the rotor (DESIGN.md, data flow steps 1-6): kept apart from the
 // steady solve because it drives the particle engine.
+#include <chrono>
 #include <cmath>
 
 #include "common/error.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 
 namespace rw::panel {
+namespace {
+using Clock = std::chrono::steady_clock;
+// Core of the blade, strip and pending segments in the field on the particles, in local chords.
+constexpr double kFieldCoreChords = 0.25;
+double seconds_since(Clock::time_point& t) {
+  const Clock::time_point now = Clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+}  // namespace
 
 void RotorSolver::advance() {
   if (!m_engine) throw Error("RotorSolver::advance needs a particle engine for the free wake");
-  if (!(m_dt > 0.0)) throw InputError("time step: need omega > 0 and an azimuth step, or a time step");
+  if (!(m_dt > 0.0))
+    throw InputError("time step: need omega > 0 and an azimuth step, or a time step");
+  auto clock = Clock::now();
   const double t = m_time;
   const Vec3 u_inf = m_kinematics.free_stream();
   place_surfaces(t);
@@ -27,7 +41,9 @@ void RotorSolver::advance() {
     }
     if (batch.size() > 0) m_engine->append(batch.view());
   }
+  m_timings.geometry += seconds_since(clock);
   ensure_factorised();
+  m_timings.influence += seconds_since(clock);
 
   // Wake-induced velocity at the collocation points: particles plus pending lines.
   const std::vector<Vec3> pts = collocation_points();
@@ -39,6 +55,7 @@ void RotorSolver::advance() {
     m_kernels->segment_velocity(pending, pts, upend);
     for (std::size_t k = 0; k < pts.size(); ++k) uw[k] += upend[k];
   }
+  m_timings.wake_on_blades += seconds_since(clock);
   std::vector<double> rhs(pts.size());
   std::size_t off = 0;
   for (const SurfacePanels& s : m_surface) {
@@ -52,23 +69,37 @@ void RotorSolver::advance() {
   for (std::size_t k = 0; k < pts.size(); ++k) dgdt[k] = (m_gamma[k] - m_gamma_prev[k]) / m_dt;
   m_load_time = t;
   compute_loads(uw, dgdt);
+  m_timings.solve_loads += seconds_since(clock);
 
-  // Field on the particles during the step: blade rings, strips, pending lines.
+  // Field on the particles during the step: blade rings, strips, pending lines. The blade and
+  // strip segments carry a core of half the local chord: a particle passing through a blade
+  // then sees a velocity gradient of at most ~Gamma / (c/2)^2, which the explicit stretching
+  // step integrates stably at rotor time steps (with the particle's own, smaller core the
+  // root-vortex particles that drift back through the disc blow up within two revolutions at
+  // 12 deg collective). Rings, strips and pending lines of a strip share that core, so that the
+  // segments which cancel in the sharp lattice (shared ring edges, trailing edge, strip far edge
+  // against pending line) cancel in the field too. The blade solution itself uses sharp segments
+  // (influence matrix, collocation points); only the particle convection sees the smoothed field.
   SegmentSet field;
   off = 0;
   for (int b = 0; b < blades(); ++b) {
     const SurfacePanels& s = m_surface[b];
     for (int p = 0; p < s.panels(); ++p) {
       const auto c = s.ring_corners(p);
-      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + p], 0.0);
+      const double core = kFieldCoreChords * m_geometry.strip_chord(p / s.nc);
+      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + p], core);
     }
     for (int j = 0; j < s.ns; ++j) {
       const auto c = strip_corners(s.te, m_near.strip_end(b), j, s.sense);
-      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + j * s.nc + s.nc - 1], 0.0);
+      field.add_ring(c[0], c[1], c[2], c[3], m_gamma[off + j * s.nc + s.nc - 1],
+                     kFieldCoreChords * m_geometry.strip_chord(j));
     }
     off += s.panels();
   }
-  m_near.add_pending(field);
+  std::vector<double> strip_core(m_geometry.spanwise_panels());
+  for (int j = 0; j < m_geometry.spanwise_panels(); ++j)
+    strip_core[j] = kFieldCoreChords * m_geometry.strip_chord(j);
+  m_near.add_pending(field, &strip_core);
   m_kernels->set_field_segments(field);
 
   // Markers: the strip ends, convected with the local velocity over the step (forward Euler).
@@ -84,6 +115,7 @@ void RotorSolver::advance() {
       x += (u_inf + um[k] + us[k]) * m_dt;
       ++k;
     }
+  m_timings.markers += seconds_since(clock);
   if (m_engine->count() > 0) {
     m_engine->step(m_dt, t, u_inf);
     const WakeModel& w = m_case.wake;
@@ -99,6 +131,7 @@ void RotorSolver::advance() {
       m_engine->prune(pc, t + m_dt);
     }
   }
+  m_timings.particles += seconds_since(clock);
   m_time = t + m_dt;
   ++m_steps;
 }
