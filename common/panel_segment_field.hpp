@@ -5,9 +5,8 @@
 // particle carries its core sigma into the evaluation so that a particle passing through a blade
 // sees a velocity bounded by ~Gamma / sigma (issue: particles near the surface stay bounded).
 //
-// The gradient is taken by central differences of the regularised law with step h = 1e-3 of the
-// target core: the truncation error is O((h / core)^2) = 1e-6 relative, below the FP32 precision of
-// the particle arrays, and the rounding error in double is ~1e-16 / 1e-3 relative.
+// The gradient is the analytic derivative of the regularised law (vortex_segment.hpp), checked
+// against central differences in the tests.
 #include "common/host_device.hpp"
 #include "common/vec3.hpp"
 #include "common/vortex_segment.hpp"
@@ -37,8 +36,22 @@ RW_HD Vec3 segments_velocity_at(const SegmentArrays& s, const Vec3& p, double ta
   return u;
 }
 
-// Velocity and gradient (grad[3 i + j] = du_i/dx_j).
+// Velocity and gradient (grad[3 i + j] = du_i/dx_j), analytic (vortex_segment.hpp).
 RW_HD Vec3 segments_velocity_gradient_at(const SegmentArrays& s, const Vec3& p, double target_core,
+                                         double* grad) {
+  for (int k = 0; k < 9; ++k) grad[k] = 0.0;
+  Vec3 u{};
+  for (int k = 0; k < s.count; ++k) {
+    const Vec3 a{s.ax[k], s.ay[k], s.az[k]}, b{s.bx[k], s.by[k], s.bz[k]};
+    const double c = s.core[k] > target_core ? s.core[k] : target_core;
+    u += segment_velocity_gradient_core(p, a, b, c, s.gamma[k], grad);
+  }
+  return u;
+}
+
+// The same gradient by central differences of the velocity with step h = 1e-3 of the target
+// core (truncation O((h / core)^2) = 1e-6 relative): the check of the analytic form in the tests.
+RW_HD Vec3 segments_velocity_gradient_fd(const SegmentArrays& s, const Vec3& p, double target_core,
                                          double* grad) {
   const double h = 1e-3 * (target_core > 0.0 ? target_core : 1e-6);
   for (int j = 0; j < 3; ++j) {

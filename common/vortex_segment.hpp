@@ -54,4 +54,39 @@ RW_HD Vec3T<T> segment_velocity_core(const Vec3T<T>& p, const Vec3T<T>& a, const
   return c * f;
 }
 
+// Velocity (returned) and its gradient grad[3 i + j] = du_i/dp_j, ADDED into grad after scaling
+// by `scale`, of the same regularised segment (absolute core), differentiated analytically:
+// u = K c with c = r1 x r2 and K = (|r1| + |r2|) / (4 pi D), D = P (P + r1.r2) + core^2 |r0|^2 / 2,
+// P = |r1| |r2|:  dc/dp_j = r0 x e_j,  dK/dp = [(r1/|r1| + r2/|r2|) D - (|r1| + |r2|) dD/dp] /
+// (4 pi D^2),  dD/dp = dP/dp (2 P + r1.r2) + P (r1 + r2),  dP/dp = |r2| r1/|r1| + |r1| r2/|r2|.
+// Points at a segment end (|r1| or |r2| = 0) give zero, like the velocity.
+inline constexpr int kSegmentGradientFlops = 110;
+template <class T>
+RW_HD Vec3T<T> segment_velocity_gradient_core(const Vec3T<T>& p, const Vec3T<T>& a,
+                                              const Vec3T<T>& b, T core, T scale, T* grad) {
+  const Vec3T<T> r1 = p - a;
+  const Vec3T<T> r2 = p - b;
+  const Vec3T<T> r0 = b - a;
+  const T n1 = sqrt(dot(r1, r1));
+  const T n2 = sqrt(dot(r2, r2));
+  if (!(n1 > T(0)) || !(n2 > T(0))) return Vec3T<T>{};
+  const Vec3T<T> c = cross(r1, r2);
+  const T P = n1 * n2, d12 = dot(r1, r2);
+  const T D = P * (P + d12) + T(0.5) * core * core * dot(r0, r0);
+  if (!(D > T(0))) return Vec3T<T>{};
+  const T inv4pi = T(1) / (T(4) * T(3.14159265358979323846));
+  const T K = (n1 + n2) * inv4pi / D;
+  const Vec3T<T> u1 = r1 / n1, u2 = r2 / n2;
+  const Vec3T<T> dP = u1 * n2 + u2 * n1;
+  const Vec3T<T> dD = dP * (T(2) * P + d12) + (r1 + r2) * P;
+  const Vec3T<T> dK = ((u1 + u2) * D - dD * (n1 + n2)) * (inv4pi / (D * D));
+  for (int j = 0; j < 3; ++j) {
+    Vec3T<T> e{};
+    e[j] = T(1);
+    const Vec3T<T> dc = cross(r0, e);
+    for (int i = 0; i < 3; ++i) grad[3 * i + j] += scale * (K * dc[i] + c[i] * dK[j]);
+  }
+  return c * (K * scale);
+}
+
 }  // namespace rw

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "common/panel_ring.hpp"
+#include "common/panel_segment_field.hpp"
 #include "common/units.hpp"
 #include "common/vortex_segment.hpp"
 
@@ -63,6 +65,44 @@ TEST(VortexSegment, CoreBoundsVelocityLikeAnAlgebraicVortex) {
   const Vec3 far = segment_velocity_core(Vec3{0, 0, 5.0}, Vec3{-1, 0, 0}, Vec3{1, 0, 0}, rc);
   const Vec3 sing = segment_velocity(Vec3{0, 0, 5.0}, Vec3{-1, 0, 0}, Vec3{1, 0, 0}, 0.0);
   EXPECT_NEAR(far.y / sing.y, 1.0, 2.0 * rc * rc / 25.0);
+}
+
+}  // namespace
+}  // namespace rw
+
+namespace rw {
+namespace {
+
+TEST(VortexSegment, AnalyticGradientMatchesCentralDifferences) {
+  // Random segments, cores and points: the analytic gradient of the regularised segment field
+  // against central differences with h = 1e-3 core (truncation ~1e-6 relative); tolerance 1e-5
+  // of the gradient's largest entry.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  std::vector<double> ax, ay, az, bx, by, bz, g, core;
+  for (int k = 0; k < 40; ++k) {
+    ax.push_back(d(rng));
+    ay.push_back(d(rng));
+    az.push_back(d(rng));
+    bx.push_back(d(rng));
+    by.push_back(d(rng));
+    bz.push_back(d(rng));
+    g.push_back(d(rng));
+    core.push_back(0.05 + 0.05 * d(rng));
+  }
+  const SegmentArrays s{ax.data(), ay.data(), az.data(),   bx.data(), by.data(),
+                        bz.data(), g.data(),  core.data(), 40};
+  for (int k = 0; k < 50; ++k) {
+    const Vec3 p{d(rng), d(rng), d(rng)};
+    const double tc = 0.02 + 0.1 * std::abs(d(rng));
+    double ga[9], gf[9];
+    const Vec3 ua = segments_velocity_gradient_at(s, p, tc, ga);
+    const Vec3 uf = segments_velocity_gradient_fd(s, p, tc, gf);
+    double gmax = 0.0;
+    for (double v : gf) gmax = std::max(gmax, std::abs(v));
+    for (int i = 0; i < 9; ++i) EXPECT_NEAR(ga[i], gf[i], 1e-5 * gmax) << "entry " << i;
+    EXPECT_NEAR(norm(ua - uf), 0.0, 1e-12 * norm(uf));
+  }
 }
 
 }  // namespace
