@@ -25,11 +25,14 @@ operating:
   pitch:
     collective: 8.0
 discretisation:
-  chordwise_panels: 8
-  spanwise_panels: 20
+  chordwise_panels: 6
+  spanwise_panels: 16
   azimuth_step: 10.0
+wake:
+  # Particles released from a coarse sheet need overlapping cores (twice the released panel size).
+  core_size_factor: 2.0
 schedule:
-  revolutions: 4
+  revolutions: 3
   load_ramp_revolutions: 0
 outputs:
   vtk_every_steps: 9

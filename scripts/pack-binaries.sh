@@ -15,4 +15,6 @@ for bin in "$@"; do
     esac
   done
 done
+# Tests locate reference data through the source folder compiled into them; record it.
+git rev-parse --show-toplevel > "$dest/source_dir"
 du -sh "$dest"

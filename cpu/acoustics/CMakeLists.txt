@@ -2,6 +2,3 @@
 file(GLOB rw_acoustics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rw_acoustics STATIC ${rw_acoustics_sources})
 target_link_libraries(rw_acoustics PUBLIC rw_common OpenMP::OpenMP_CXX PRIVATE rw_warnings)
-# Where run_noise_job finds the plotting script (the source tree's scripts/).
-target_compile_definitions(rw_acoustics PRIVATE
-  RW_ACOUSTICS_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/plot_noise.py")

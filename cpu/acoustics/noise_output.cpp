@@ -10,10 +10,8 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/plot_script.hpp"
 
-#ifndef RW_ACOUSTICS_PLOT_SCRIPT
-#define RW_ACOUSTICS_PLOT_SCRIPT "scripts/plot_noise.py"
-#endif
 
 namespace rw::acoustics {
 namespace {
@@ -216,22 +214,8 @@ NoiseSummary write_noise_group(const std::string& dir, const std::string& group,
   write_levels(dir, observers, lv);
   write_bpf_harmonics(dir, result, lv, blade_count);
   write_layout(dir, observers, rotor_radius_m);
-  if (plot) plot_noise(dir, python, RW_ACOUSTICS_PLOT_SCRIPT);
+  if (plot) run_plot_script("plot_noise.py", dir, python);
   return summarize(group, observers, result, lv, blade_count);
-}
-
-bool plot_noise(const std::string& dir, const std::string& python, const std::string& script) {
-  if (!std::filesystem::exists(script)) {
-    std::cerr << "noise plots skipped: plotting script " << script << " not found\n";
-    return false;
-  }
-  const std::string cmd = "\"" + python + "\" \"" + script + "\" \"" + dir + "\"";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::cerr << "noise plots skipped: '" << cmd << "' returned " << rc << "\n";
-    return false;
-  }
-  return true;
 }
 
 }  // namespace rw::acoustics

@@ -71,8 +71,5 @@ NoiseSummary write_noise_group(const std::string& dir, const std::string& group,
                                int blade_count, double rotor_radius_m, bool plot,
                                const std::string& python = "/usr/bin/python3");
 
-// Runs plot_script (Python with matplotlib) on dir; returns false (and says why on stderr) when
-// no plot could be made, so that a missing plotting stack never loses the numbers.
-bool plot_noise(const std::string& dir, const std::string& python, const std::string& script);
 
 }  // namespace rw::acoustics

@@ -5,9 +5,12 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/plot_script.hpp"
 #include "common/progress.hpp"
 #include "common/units.hpp"
+#include "cpu/coupling/acoustic_sources.hpp"
 #include "cpu/coupling/coupled_run.hpp"
+#include "cpu/panel/rotor_solver.hpp"
 #include "cpu/panel/run_rigid.hpp"
 
 namespace rw::app {
@@ -78,6 +81,7 @@ std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
         coupling::run_coupled(c, backend, dir.path(), report, restart_from);
     progress.finish();
     write_coupled_summary(r, dir.summary());
+    if (c.outputs.plots) run_plot_script("plot_loads.py", dir.path());
     dir.log("CT " + std::to_string(r.ct) + ", tip flap " + std::to_string(r.tip_flap_mean_m) +
             " m, periodic " + (r.periodic ? "yes" : "no") + ", " + std::to_string(r.particles) +
             " particles after " + std::to_string(r.steps) + " steps");
@@ -85,9 +89,31 @@ std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
   }
   if (!restart_from.empty())
     throw InputError("--restart: restarting is for elastic (coupled) runs; a rigid run is rerun");
-  const panel::RigidRunSummary r = panel::run_rigid(c, backend, dir.path(), report);
+  // Acoustic sources of the last revolution, recorded as the rigid run goes.
+  const int per_rev = int(std::lround(steps_per_rev));
+  std::unique_ptr<coupling::SurfaceSourceRecorder> recorder;
+  Vec3 free_stream;
+  const auto record = [&](const panel::RotorSolver& s) {
+    if (!recorder) recorder = std::make_unique<coupling::SurfaceSourceRecorder>(s, per_rev);
+    free_stream = s.kinematics().free_stream();
+    recorder->record(s);
+  };
+  const panel::RigidRunSummary r =
+      panel::run_rigid(c, backend, dir.path(), report,
+                       c.acoustics.enabled ? panel::StepObserver(record) : panel::StepObserver());
   progress.finish();
   write_rigid_summary(r, dir.summary());
+  if (c.outputs.plots) run_plot_script("plot_loads.py", dir.path());
+  if (c.acoustics.enabled) {
+    dir.log("acoustics: Farassat 1A thickness and loading noise of the last revolution");
+    const auto noise =
+        coupling::write_case_noise(c, free_stream, recorder->last_period(per_rev), dir.path());
+    for (const auto& n : noise) {
+      nlohmann::json j;
+      acoustics::to_json(j, n);
+      dir.summary()["results"]["noise"].push_back(j);
+    }
+  }
   dir.log("CT " + std::to_string(r.ct) + ", CQ " + std::to_string(r.cq) + ", " +
           std::to_string(r.particles) + " particles after " + std::to_string(r.steps) + " steps");
   return "completed";

@@ -54,7 +54,9 @@ std::vector<acoustics::NoiseSummary> write_case_noise(const Case& c, const Vec3&
   return out;
 }
 
-SurfaceSourceRecorder::SurfaceSourceRecorder(const panel::RotorSolver& solver) {
+SurfaceSourceRecorder::SurfaceSourceRecorder(const panel::RotorSolver& solver,
+                                             std::size_t max_frames)
+    : m_max_frames(max_frames) {
   const panel::BladeGeometry& geo = solver.geometry();
   const Rotor& rotor = solver.case_data().rotor;
   const int nc = geo.chordwise_panels(), ns = geo.spanwise_panels();
@@ -102,6 +104,9 @@ void SurfaceSourceRecorder::record(const panel::RotorSolver& solver) {
   }
   if (frame.panels.size() != m_history.geometry.size())
     throw Error("acoustic source recorder: the blade mesh changed size during the run");
+  // Dropping the oldest frame moves the others down: cheap next to a panel step.
+  if (m_max_frames > 0 && m_history.frames.size() == m_max_frames)
+    m_history.frames.erase(m_history.frames.begin());
   m_history.frames.push_back(std::move(frame));
 }
 

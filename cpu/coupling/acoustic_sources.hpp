@@ -32,7 +32,8 @@ class SurfaceSourceRecorder {
   // Static panel geometry (chord lengths, section half thickness at panel edges) of the solver's
   // blades; the section thickness follows the NACA 4-digit distribution, which the 5-digit family
   // shares, scaled by the airfoil's thickness ratio blended along the span like the mean line.
-  explicit SurfaceSourceRecorder(const panel::RotorSolver& solver);
+  // max_frames > 0 keeps only the latest frames (one revolution is all the noise needs).
+  explicit SurfaceSourceRecorder(const panel::RotorSolver& solver, std::size_t max_frames = 0);
 
   // Appends the state after the solver's last advance() (source time = its load time).
   void record(const panel::RotorSolver& solver);
@@ -42,6 +43,7 @@ class SurfaceSourceRecorder {
 
  private:
   acoustics::SurfaceSourceHistory m_history;
+  std::size_t m_max_frames = 0;
 };
 
 }  // namespace rw::coupling

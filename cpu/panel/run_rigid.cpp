@@ -91,7 +91,7 @@ std::vector<TipVortexPoint> tip_vortex_trajectory(RotorSolver& s) {
 }
 
 RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem::path& out_dir,
-                          const ProgressCallback& progress) {
+                          const ProgressCallback& progress, const StepObserver& observer) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(c.operating.omega > 0.0) || !(c.discretisation.azimuth_step > 0.0))
     throw InputError("run: a rotor run needs omega > 0 and an azimuth step > 0");
@@ -122,6 +122,7 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
   int step = 0;
   for (; step < steps; ++step) {
     s.advance();
+    if (observer) observer(s);
     const RotorLoads L = s.rotor_loads();
     history.push_back(L);
     const double t = s.load_time();

@@ -22,6 +22,9 @@ struct RunProgress {
   std::size_t particles = 0;
 };
 using ProgressCallback = std::function<void(const RunProgress&)>;
+class RotorSolver;
+// Called after every step with the solver's new state (e.g. to record acoustic sources).
+using StepObserver = std::function<void(const RotorSolver&)>;
 
 struct RigidRunSummary {
   // Means over the last revolution.
@@ -40,7 +43,8 @@ struct RigidRunSummary {
 };
 
 RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem::path& out_dir,
-                          const ProgressCallback& progress = {});
+                          const ProgressCallback& progress = {},
+                          const StepObserver& observer = {});
 
 // Tip-vortex trajectory from the particles trailed at blade 0's outer edge: for every release
 // time, the |alpha|-weighted centroid of the trailing particles born outboard of the blade's
@@ -49,7 +53,6 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
 struct TipVortexPoint {
   double age_rad = 0.0, radius_m = 0.0, z_m = 0.0;
 };
-class RotorSolver;
 std::vector<TipVortexPoint> tip_vortex_trajectory(RotorSolver& solver);
 
 }  // namespace rw::panel

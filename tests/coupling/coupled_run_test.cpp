@@ -123,24 +123,39 @@ TEST(CoupledRun, RestartReproducesTheUninterruptedRun) {
 }
 
 // Hover, no cyclic, no trim: after the transient the tip flap of the coupled solution equals the
-// beam's own steady solution under the loads the coupling last applied.
+// beam's own steady solution under the loads the coupling last applied (measured: 0.2 %; 5 %
+// allows for the flap mode still ringing and for the loads changing over the revolution).
 TEST(CoupledRun, HoverTipFlapMatchesTheBeamsStaticSolution) {
   Case c = reduced_hart2(3.0);
   c.operating.free_stream = 0.0;
   c.operating.shaft_angle = 0.0;
-  c.operating.pitch = PitchControl{to_rad(6.0), 0.0, 0.0, {}};
+  // 10 deg collective: the lift, not the centrifugal relief of the precone, sets the flap.
+  const double collective = to_rad(10.0);
+  c.operating.pitch = PitchControl{collective, 0.0, 0.0, {}};
   c.operating.trim.reset();
   c.acoustics.enabled = false;
+  // A hover wake steady enough to compare with a static solution needs 10 deg steps and
+  // overlapping particle cores on this coarse sheet (at 20 deg the loads still wander by tens of
+  // percent from one revolution to the next); free wake from the start.
+  c.discretisation.azimuth_step = to_rad(10.0);
+  c.wake.core_size_factor = 2.0;
+  c.schedule.wake_start_revolution = 0.0;
   AeroelasticSolver s(c, Backend::cpu);
-  while (s.steps() < 54) s.advance();
-  const double coupled = s.tip(0).flap_m;
+  // The flap mode (1.3/rev, aerodynamically damped) rings after the impulsive start: compare the
+  // mean over the last revolution, and the static solution under the loads of the same revolution.
+  const int per_rev = 36, revolutions = 4;
+  double coupled = 0.0;
+  while (s.steps() < per_rev * revolutions) {
+    s.advance();
+    if (s.steps() > per_rev * (revolutions - 1)) coupled += s.tip(0).flap_m / per_rev;
+  }
   beam::BeamModel m = beam_model(c);
-  m.pitch = s.frames().beam_angle(to_rad(6.0));
+  m.pitch = s.frames().beam_angle(collective);
   beam::BladeStructure beam(m);
   beam.set_element_loads(s.applied_loads(0));
   beam.steady(4);
   const double stat = tip_deflection(station_deflection(beam, s.frames(), c.rotor.radius,
-                                                        to_rad(6.0), 0.0),
+                                                        collective, 0.0),
                                      s.frames()).flap_m;
   std::printf("[ info ] hover tip flap: coupled %.5f m, beam static %.5f m\n", coupled, stat);
   EXPECT_GT(stat, 1e-3);
