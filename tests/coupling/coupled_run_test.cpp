@@ -142,7 +142,7 @@ TEST(CoupledRun, HoverTipFlapMatchesTheBeamsStaticSolution) {
   c.schedule.wake_start_revolution = 0.0;
   AeroelasticSolver s(c, Backend::cpu);
   // The flap mode (1.3/rev, aerodynamically damped) rings after the impulsive start: compare the
-  // mean over the last revolution, and the static solution under the loads of the same revolution.
+  // mean over the last revolution with the static solution under the last applied loads.
   const int per_rev = 36, revolutions = 4;
   double coupled = 0.0;
   while (s.steps() < per_rev * revolutions) {
