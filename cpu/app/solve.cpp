@@ -17,6 +17,16 @@ namespace rw::app {
 
 namespace {
 
+// Rotor totals shared by the rigid and the coupled summaries.
+void put_totals(nlohmann::json& h, double thrust, double torque, double power, const double* force,
+                const double* moment) {
+  h["thrust_N"] = thrust;
+  h["torque_N_m"] = torque;
+  h["power_W"] = power;
+  h["hub_force_N"] = {force[0], force[1], force[2]};
+  h["hub_moment_N_m"] = {moment[0], moment[1], moment[2]};
+}
+
 void write_rigid_summary(const panel::RigidRunSummary& r, nlohmann::json& s) {
   s["steps"] = r.steps;
   s["revolutions"] = r.revolutions;
@@ -29,11 +39,7 @@ void write_rigid_summary(const panel::RigidRunSummary& r, nlohmann::json& s) {
   h["CQ"] = r.cq;
   h["CP"] = r.cp;
   if (std::isfinite(r.figure_of_merit)) h["figure_of_merit"] = r.figure_of_merit;
-  h["thrust_N"] = r.thrust_N;
-  h["torque_N_m"] = r.torque_N_m;
-  h["power_W"] = r.power_W;
-  h["hub_force_N"] = {r.hub_force_N[0], r.hub_force_N[1], r.hub_force_N[2]};
-  h["hub_moment_N_m"] = {r.hub_moment_N_m[0], r.hub_moment_N_m[1], r.hub_moment_N_m[2]};
+  put_totals(h, r.thrust_N, r.torque_N_m, r.power_W, r.hub_force_N, r.hub_moment_N_m);
   h["station_r_over_R"] = r.station_r_over_R;
   h["mean_lift_N_per_m"] = r.mean_lift_N_per_m;
 }
@@ -48,11 +54,7 @@ void write_coupled_summary(const coupling::CoupledRunSummary& r, nlohmann::json&
   auto& h = s["results"];
   h["note"] = "means over the last revolution; elastic blades (beam coupled every step)";
   h["CT"] = r.ct;
-  h["thrust_N"] = r.thrust_N;
-  h["torque_N_m"] = r.torque_N_m;
-  h["power_W"] = r.power_W;
-  h["hub_force_N"] = {r.hub_force_N[0], r.hub_force_N[1], r.hub_force_N[2]};
-  h["hub_moment_N_m"] = {r.hub_moment_N_m[0], r.hub_moment_N_m[1], r.hub_moment_N_m[2]};
+  put_totals(h, r.thrust_N, r.torque_N_m, r.power_W, r.hub_force_N, r.hub_moment_N_m);
   h["tip_flap_mean_m"] = r.tip_flap_mean_m;
   h["tip_flap_peak_to_peak_m"] = r.tip_flap_p2p_m;
   h["tip_torsion_mean_deg"] = r.tip_torsion_mean_rad / deg;

@@ -4,19 +4,11 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/interpolation.hpp"
 #include "cpu/beam/wiener_milenkovic.hpp"
 
 namespace rw::coupling {
 namespace {
-
-double interp(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
-  if (ys.empty()) return 0.0;
-  if (x <= xs.front()) return ys.front();
-  if (x >= xs.back()) return ys.back();
-  const std::size_t k = std::upper_bound(xs.begin(), xs.end(), x) - xs.begin();
-  const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
-  return (1.0 - w) * ys[k - 1] + w * ys[k];
-}
 
 // Rotation vector (axis * angle) of a rotation matrix, through the Wiener-Milenkovic parameters
 // (c = 4 tan(phi / 4) n).
@@ -50,7 +42,7 @@ beam::BeamModel beam_model(const Case& c) {
     if (r > clamp + 1e-9 && r < c.rotor.radius - 1e-9) m.r.push_back(r);
   m.r.push_back(c.rotor.radius);
   auto at = [&](const std::vector<double>& v, double r, double fallback) {
-    return v.empty() ? fallback : interp(s.r, v, r);
+    return v.empty() ? fallback : interp_clamped(s.r, v, r);
   };
   for (double r : m.r) {
     beam::SectionProperties p;
@@ -66,7 +58,7 @@ beam::BeamModel beam_model(const Case& c) {
     p.cg_y = at(s.cg_offset, r, 0.0);
     p.tension_y = at(s.tension_offset, r, 0.0);
     m.sections.push_back(p);
-    m.twist.push_back(f.beam_angle(interp(c.rotor.stations.r, c.rotor.stations.twist, r)));
+    m.twist.push_back(f.beam_angle(interp_clamped(c.rotor.stations.r, c.rotor.stations.twist, r)));
   }
   m.n_elements = c.discretisation.beam_elements;
   m.precone = f.beam_angle(c.rotor.precone);

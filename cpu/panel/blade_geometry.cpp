@@ -4,21 +4,12 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/interpolation.hpp"
 #include "cpu/panel/spacing.hpp"
 
 namespace rw::panel {
 namespace {
 
-// Linear interpolation in a table (xs ascending), clamped at the ends.
-double interp(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
-  if (xs.empty()) return 0.0;
-  if (x <= xs.front()) return ys.front();
-  if (x >= xs.back()) return ys.back();
-  const auto it = std::upper_bound(xs.begin(), xs.end(), x);
-  const std::size_t k = static_cast<std::size_t>(it - xs.begin());
-  const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
-  return (1.0 - w) * ys[k - 1] + w * ys[k];
-}
 
 }  // namespace
 
@@ -74,9 +65,9 @@ BladeGeometry::BladeGeometry(const Rotor& rotor, const Discretisation& disc)
   const std::vector<double> no_sweep(st.r.size(), 0.0);
   for (int j = 0; j <= m_ns; ++j) {
     m_r[j] = rotor.root_cutout + s[j] * (rotor.radius - rotor.root_cutout);
-    m_chord[j] = interp(st.r, st.chord, m_r[j]);
-    m_twist[j] = interp(st.r, st.twist, m_r[j]);
-    m_sweep[j] = interp(st.r, st.sweep.size() == st.r.size() ? st.sweep : no_sweep, m_r[j]);
+    m_chord[j] = interp_clamped(st.r, st.chord, m_r[j]);
+    m_twist[j] = interp_clamped(st.r, st.twist, m_r[j]);
+    m_sweep[j] = interp_clamped(st.r, st.sweep.size() == st.r.size() ? st.sweep : no_sweep, m_r[j]);
   }
   m_camber.resize(node_count());
   for (int j = 0; j <= m_ns; ++j) {
