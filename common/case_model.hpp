@@ -128,12 +128,14 @@ struct Schedule {
   double load_ramp_revolutions = 3.0;
   double wake_start_revolution = 0.0;  // free wake from this revolution on
   double periodicity_tolerance = 0.0;  // relative change per revolution, 0 = run all revolutions
-  double checkpoint_every_revolutions = 0.0;  // 0 = no checkpoints
+  int checkpoint_every_revolutions = 0;  // 0 = no checkpoints
 };
 
 enum class ObserverKind { point, line, grid, sphere };
 enum class AcousticFrame { wind_tunnel, flight };
 
+// Microphone coordinates are given in the wind-tunnel frame: x along the free stream, z up, origin
+// at the hub; they are turned into hub axes by the shaft angle (acoustics::observer_set).
 struct ObserverGroup {
   std::string name;
   ObserverKind kind = ObserverKind::point;
@@ -156,6 +158,11 @@ struct Outputs {
   int loads_every_steps = 1;
   bool plots = true;
 };
+
+// Steps per revolution (the case reader makes azimuth_step divide 360 deg) and in the whole run.
+inline int steps_per_revolution(const Discretisation& d) {
+  return static_cast<int>(6.283185307179586 / d.azimuth_step + 0.5);
+}
 
 struct Case {
   std::string name;

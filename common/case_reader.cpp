@@ -1,6 +1,7 @@
 #include "case_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "airfoil_table.hpp"
@@ -223,6 +224,12 @@ Discretisation read_discretisation(MapReader& root) {
   d.chordwise_spacing = choose(r, "chordwise_spacing", kSpacings, "cosine");
   d.spanwise_spacing = choose(r, "spanwise_spacing", kSpacings, "root_and_tip");
   d.azimuth_step = r.number("azimuth_step", unit::deg, in_range(0.01, 30.0), 5.0);
+  // A revolution must be a whole number of steps: revolution means, checkpoints, trim updates and
+  // the periodic acoustic source history all close on 360 deg.
+  const double per_rev = 2.0 * pi / d.azimuth_step;
+  if (std::abs(per_rev - std::round(per_rev)) > 1e-6 * per_rev)
+    r.fail("azimuth_step", "a step that divides 360 deg into whole steps (e.g. 1, 2, 4, 5, 10)",
+           input::format_number(to_deg(d.azimuth_step)) + " deg");
   d.beam_elements = r.integer("beam_elements", 1, 400, 20);
   r.finish();
   return d;
@@ -265,8 +272,7 @@ Schedule read_schedule(MapReader& root) {
   s.load_ramp_revolutions = r.number("load_ramp_revolutions", unit::rev, non_negative(), 3.0);
   s.wake_start_revolution = r.number("wake_start_revolution", unit::rev, non_negative(), 0.0);
   s.periodicity_tolerance = r.number("periodicity_tolerance", unit::none, non_negative(), 0.0);
-  s.checkpoint_every_revolutions =
-      r.number("checkpoint_every_revolutions", unit::rev, non_negative(), 0.0);
+  s.checkpoint_every_revolutions = r.integer("checkpoint_every_revolutions", 0, 100000, 0);
   if (s.wake_start_revolution >= s.revolutions)
     r.fail("wake_start_revolution",
            "a revolution before the end of the run (" + input::format_number(s.revolutions) + ")",
@@ -289,35 +295,7 @@ Acoustics read_acoustics(MapReader& root) {
                 ? AcousticFrame::flight
                 : AcousticFrame::wind_tunnel;
   a.samples_per_revolution = r.integer("samples_per_revolution", 16, 1 << 16, 1024);
-  for (auto& o : r.maps("observers", false)) {
-    ObserverGroup g;
-    g.name = o.text("name");
-    const std::string kind = o.choice("kind", {"point", "line", "grid", "sphere"});
-    if (kind == "point") {
-      g.kind = ObserverKind::point;
-      g.origin = vec3(o, "position");
-    } else if (kind == "line") {
-      g.kind = ObserverKind::line;
-      g.origin = vec3(o, "start");
-      g.end = vec3(o, "end");
-      g.count_u = o.integer("count", 2, 100000);
-    } else if (kind == "grid") {
-      g.kind = ObserverKind::grid;
-      g.origin = vec3(o, "origin");
-      g.axis_u = vec3(o, "edge_u");
-      g.axis_v = vec3(o, "edge_v");
-      g.count_u = o.integer("count_u", 2, 10000);
-      g.count_v = o.integer("count_v", 2, 10000);
-    } else {
-      g.kind = ObserverKind::sphere;
-      g.origin = vec3(o, "centre");
-      g.radius = o.number("radius", unit::m, positive());
-      g.count_u = o.integer("count_polar", 2, 1000);
-      g.count_v = o.integer("count_azimuth", 1, 1000);
-    }
-    o.finish();
-    a.observers.push_back(std::move(g));
-  }
+  for (auto& o : r.maps("observers", false)) a.observers.push_back(read_observer_group(o));
   if (a.enabled && a.observers.empty())
     r.fail("observers", "at least one observer group when acoustics.enabled is true", "none");
   r.finish();
@@ -335,6 +313,39 @@ Outputs read_outputs(MapReader& root) {
 }
 
 }  // namespace
+
+ObserverGroup read_observer_group(input::MapReader& o) {
+  ObserverGroup g;
+  g.name = o.text("name");
+  for (char ch : g.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+      o.fail("name", "letters, digits, '_' or '-' (it names a folder)", "'" + g.name + "'");
+  const std::string kind = o.choice("kind", {"point", "line", "grid", "sphere"});
+  if (kind == "point") {
+    g.kind = ObserverKind::point;
+    g.origin = vec3(o, "position");
+  } else if (kind == "line") {
+    g.kind = ObserverKind::line;
+    g.origin = vec3(o, "start");
+    g.end = vec3(o, "end");
+    g.count_u = o.integer("count", 2, 100000);
+  } else if (kind == "grid") {
+    g.kind = ObserverKind::grid;
+    g.origin = vec3(o, "origin");
+    g.axis_u = vec3(o, "edge_u");
+    g.axis_v = vec3(o, "edge_v");
+    g.count_u = o.integer("count_u", 2, 10000);
+    g.count_v = o.integer("count_v", 2, 10000);
+  } else {
+    g.kind = ObserverKind::sphere;
+    g.origin = vec3(o, "centre");
+    g.radius = o.number("radius", unit::m, positive());
+    g.count_u = o.integer("count_polar", 2, 1000);
+    g.count_v = o.integer("count_azimuth", 1, 1000);
+  }
+  o.finish();
+  return g;
+}
 
 std::string LoadedCase::resolved_yaml() const {
   std::ostringstream out;
@@ -366,6 +377,11 @@ LoadedCase read_case(const std::string& path, const std::vector<std::string>& ov
   c.acoustics = read_acoustics(root);
   c.outputs = read_outputs(root);
   c.elastic = root.flag("elastic", false);
+  // Revolution means, trim, periodicity and the periodic noise need one whole revolution at least.
+  if ((c.elastic || c.acoustics.enabled) && c.schedule.revolutions < 1.0)
+    throw InputError(root.where("schedule") + ": schedule.revolutions: expected at least 1 "
+                     "revolution for an elastic or acoustic run, found " +
+                     input::format_number(c.schedule.revolutions));
   if (c.elastic && !c.rotor.structure)
     root.fail("elastic", "rotor.structure section properties when elastic is true",
               "no rotor.structure section");

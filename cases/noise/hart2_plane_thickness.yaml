@@ -34,20 +34,20 @@ frame:
   type: wind_tunnel
   free_stream_m_s: [32.759, 0.0, 3.039]
 observers:
+  # Hub axes (the shaft is tilted 5.3 deg aft): the level tunnel plane 2.215 m below the hub,
+  # x -4 ... 4 m along the stream and y -3 ... 3 m, 17 x 13 microphones.
   - name: plane_2215
-    type: plane
-    centre_m: [0.2046, 0.0, -2.2055]
-    u_axis: [0.99572, 0.0, 0.09237]
-    v_axis: [0.0, 1.0, 0.0]
-    half_u_m: 4.0
-    half_v_m: 3.0
-    n_u: 17
-    n_v: 13
+    kind: grid
+    origin: [-3.77830, -3.0, -2.57498]
+    edge_u: [7.96580, 0.0, 0.73896]
+    edge_v: [0.0, 6.0, 0.0]
+    count_u: 17
+    count_v: 13
   - name: transverse_line_2m_downstream
-    type: line                  # 11 microphones across the stream, 2 m behind the hub
-    start_m: [2.0, -2.5, -2.215]
-    end_m: [2.0, 2.5, -2.215]
-    points: 11
+    kind: line                  # 11 microphones across the stream, 2 m behind the hub
+    start: [2.0, -2.5, -2.215]
+    end: [2.0, 2.5, -2.215]
+    count: 11
 output:
   observer_samples: 512
   interpolation: cubic

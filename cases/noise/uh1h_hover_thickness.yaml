@@ -32,13 +32,13 @@ frame:
   observers_move_with_hub: true
 observers:
   - name: inplane_3R
-    type: point
-    positions_m: [3.229, 0.0, 0.0]   # 3.09 R in the rotor plane
+    kind: point
+    position: [3.229, 0.0, 0.0]      # 3.09 R in the rotor plane
   - name: directivity_3R
-    type: line                       # from the rotor plane to 60 deg below it, 3.09 R from the hub
-    start_m: [3.229, 0.0, 0.0]
-    end_m: [1.6145, 0.0, -2.7964]
-    points: 7
+    kind: line                       # from the rotor plane to 60 deg below it, 3.09 R from the hub
+    start: [3.229, 0.0, 0.0]
+    end: [1.6145, 0.0, -2.7964]
+    count: 7
 output:
   observer_samples: 2048
   interpolation: cubic

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "common/case_reader.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
 #include "common/yaml_reader.hpp"
@@ -31,42 +32,11 @@ struct Group {
   ObserverSet set;
 };
 
+// The case's microphone schema (common/case_reader.hpp); a noise job states its source in hub
+// axes, so its microphones are in hub axes too (no shaft tilt applied).
 Group read_group(MapReader& g) {
-  Group out;
-  out.name = g.text("name");
-  for (char ch : out.name)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
-      g.fail("name", "letters, digits, '_' or '-' (it names a folder)", "'" + out.name + "'");
-  const std::string type = g.choice("type", {"point", "line", "plane", "sphere"});
-  if (type == "point") {
-    const std::vector<double> v = g.numbers("positions_m", unit::m, input::any());
-    if (v.empty() || v.size() % 3 != 0)
-      g.fail("positions_m", "x, y, z triples (a multiple of 3 numbers)",
-             std::to_string(v.size()) + " numbers");
-    std::vector<Vec3> pts;
-    for (std::size_t i = 0; i < v.size(); i += 3) pts.push_back(Vec3{v[i], v[i + 1], v[i + 2]});
-    out.set = point_observers(pts);
-  } else if (type == "line") {
-    const Vec3 a = vec3(g, "start_m", unit::m), b = vec3(g, "end_m", unit::m);
-    out.set = line_observers(a, b, g.integer("points", 2, 100000));
-  } else if (type == "plane") {
-    const Vec3 c = vec3(g, "centre_m", unit::m);
-    const Vec3 u = vec3(g, "u_axis", unit::none, Vec3{1.0, 0.0, 0.0});
-    const Vec3 v = vec3(g, "v_axis", unit::none, Vec3{0.0, 1.0, 0.0});
-    if (norm(cross(u, v)) < 1e-9 * norm(u) * norm(v))
-      g.fail("v_axis", "an axis not parallel to u_axis", "a parallel one");
-    const double hu = g.number("half_u_m", unit::m, input::positive());
-    const double hv = g.number("half_v_m", unit::m, input::positive());
-    const int nu = g.integer("n_u", 2, 10000), nv = g.integer("n_v", 2, 10000);
-    out.set = plane_observers(c, u, v, hu, hv, nu, nv);
-  } else {
-    const Vec3 c = vec3(g, "centre_m", unit::m, Vec3{});
-    const double r = g.number("radius_m", unit::m, input::positive());
-    out.set = sphere_observers(c, r, g.integer("polar_points", 2, 10000),
-                               g.integer("azimuth_points", 1, 10000));
-  }
-  g.finish();
-  return out;
+  const ObserverGroup group = read_observer_group(g);
+  return Group{group.name, observer_set(group)};
 }
 
 }  // namespace

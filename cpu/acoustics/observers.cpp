@@ -71,4 +71,30 @@ ObserverSet sphere_observers(const Vec3& centre_m, double radius_m, int n_polar,
   return s;
 }
 
+namespace {
+
+// Tunnel frame to hub axes: a rotation about y taking (1, 0, 0) to (cos a, 0, sin a).
+Vec3 tunnel_to_hub(const std::vector<double>& v, double a) {
+  return {std::cos(a) * v[0] - std::sin(a) * v[2], v[1], std::sin(a) * v[0] + std::cos(a) * v[2]};
+}
+
+}  // namespace
+
+ObserverSet observer_set(const ObserverGroup& g, double a) {
+  switch (g.kind) {
+    case ObserverKind::point:
+      return point_observers({tunnel_to_hub(g.origin, a)});
+    case ObserverKind::line:
+      return line_observers(tunnel_to_hub(g.origin, a), tunnel_to_hub(g.end, a), g.count_u);
+    case ObserverKind::grid: {
+      const Vec3 u = tunnel_to_hub(g.axis_u, a), v = tunnel_to_hub(g.axis_v, a);
+      return plane_observers(tunnel_to_hub(g.origin, a) + 0.5 * u + 0.5 * v, u / norm(u),
+                             v / norm(v), 0.5 * norm(u), 0.5 * norm(v), g.count_u, g.count_v);
+    }
+    case ObserverKind::sphere:
+      return sphere_observers(tunnel_to_hub(g.origin, a), g.radius, g.count_u, g.count_v);
+  }
+  throw Error("observer group '" + g.name + "': unknown kind");
+}
+
 }  // namespace rw::acoustics

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/case_model.hpp"
 #include "common/vec3.hpp"
 
 namespace rw::acoustics {
@@ -32,5 +33,11 @@ ObserverSet plane_observers(const Vec3& centre_m, const Vec3& u_axis, const Vec3
 // Sphere of radius about centre: n_polar polar angles from 0 to pi inclusive (from +z) times
 // n_azimuth azimuth angles over [0, 2 pi).
 ObserverSet sphere_observers(const Vec3& centre_m, double radius_m, int n_polar, int n_azimuth);
+
+// The microphones of one group of a case or noise job. Its coordinates are in the wind-tunnel frame
+// (x along the free stream, z up, origin at the hub); the shaft is tilted aft by shaft_angle_rad
+// relative to it, so they are turned into hub axes, where the tunnel flow is
+// U (cos a, 0, sin a). Grids span origin ... origin + edge_u + edge_v.
+ObserverSet observer_set(const ObserverGroup& group, double shaft_angle_rad = 0.0);
 
 }  // namespace rw::acoustics

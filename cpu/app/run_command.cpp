@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "common/backend.hpp"
 #include "common/case_reader.hpp"
+#include "common/error.hpp"
 #include "common/run_directory.hpp"
 #include "common/units.hpp"
 #include "solve.hpp"
@@ -25,12 +26,14 @@ nlohmann::json device_summary(Backend backend) {
 int run_command(const RunOptions& options) {
   // Everything is validated before the output folder is touched: bad input leaves nothing behind.
   const LoadedCase lc = read_case(options.case_file, options.overrides);
+  if (!options.restart.empty() && !lc.data.elastic)
+    throw InputError("--restart: restarting is for elastic (coupled) runs; rerun a rigid case");
   const Backend backend = resolve_backend(options.backend);
   RunDirectory dir(options.out_dir.empty() ? "out/" + lc.data.name : options.out_dir);
   dir.write_text("case.resolved.yaml", lc.resolved_yaml());
 
   const Case& c = lc.data;
-  const double steps_per_rev = 2.0 * pi / c.discretisation.azimuth_step;
+  const int steps_per_rev = steps_per_revolution(c.discretisation);
   auto& s = dir.summary();
   s["case"] = c.name;
   s["case_file"] = c.file.string();
@@ -42,6 +45,9 @@ int run_command(const RunOptions& options) {
   s["steps_per_revolution"] = steps_per_rev;
   s["revolutions_planned"] = c.schedule.revolutions;
   s["steps_planned"] = long(std::lround(steps_per_rev * c.schedule.revolutions));
+  if (c.operating.trim && !c.elastic)
+    s["note"] = "operating.trim is flown by the coupled (elastic) solver; this rigid run keeps the "
+                "case's pitch controls";
   dir.log("rotorwake run " + c.name + " on " + to_string(backend) + " into " + dir.path().string());
   dir.write_summary("running");
   try {

@@ -1,7 +1,6 @@
 #include "solve.hpp"
 
 #include <iostream>
-
 #include <cmath>
 
 #include "common/error.hpp"
@@ -74,7 +73,7 @@ void write_coupled_summary(const coupling::CoupledRunSummary& r, nlohmann::json&
 std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
                   const std::filesystem::path& restart_from) {
   const Case& c = lc.data;
-  const double steps_per_rev = 2.0 * pi / c.discretisation.azimuth_step;
+  const int steps_per_rev = steps_per_revolution(c.discretisation);
   Progress progress(long(std::lround(steps_per_rev * c.schedule.revolutions)), steps_per_rev,
                     std::cerr, Progress::stderr_is_terminal());
   const auto report = [&](const panel::RunProgress& p) { progress.update(p.step, p.particles); };
@@ -89,10 +88,8 @@ std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
             " particles after " + std::to_string(r.steps) + " steps");
     return "completed";
   }
-  if (!restart_from.empty())
-    throw InputError("--restart: restarting is for elastic (coupled) runs; a rigid run is rerun");
   // Acoustic sources of the last revolution, recorded as the rigid run goes.
-  const int per_rev = int(std::lround(steps_per_rev));
+  const int per_rev = steps_per_rev;
   std::unique_ptr<coupling::SurfaceSourceRecorder> recorder;
   Vec3 free_stream;
   const auto record = [&](const panel::RotorSolver& s) {

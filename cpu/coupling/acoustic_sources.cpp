@@ -9,28 +9,10 @@ namespace rw::coupling {
 
 namespace {
 
-Vec3 vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
-
 Vec3 unit(const Vec3& v) { return v / norm(v); }
 
 }  // namespace
 
-acoustics::ObserverSet observers_from_case(const ObserverGroup& g) {
-  switch (g.kind) {
-    case ObserverKind::point:
-      return acoustics::point_observers({vec(g.origin)});
-    case ObserverKind::line:
-      return acoustics::line_observers(vec(g.origin), vec(g.end), g.count_u);
-    case ObserverKind::grid: {
-      const Vec3 u = vec(g.axis_u), v = vec(g.axis_v);
-      return acoustics::plane_observers(vec(g.origin) + 0.5 * u + 0.5 * v, unit(u), unit(v),
-                                        0.5 * norm(u), 0.5 * norm(v), g.count_u, g.count_v);
-    }
-    case ObserverKind::sphere:
-      return acoustics::sphere_observers(vec(g.origin), g.radius, g.count_u, g.count_v);
-  }
-  throw Error("observer group '" + g.name + "': unknown kind");
-}
 
 std::vector<acoustics::NoiseSummary> write_case_noise(const Case& c, const Vec3& free_stream,
                                                       const acoustics::SurfaceSourceHistory& sources,
@@ -45,7 +27,7 @@ std::vector<acoustics::NoiseSummary> write_case_noise(const Case& c, const Vec3&
   grid.n_samples = c.acoustics.samples_per_revolution;
   std::vector<acoustics::NoiseSummary> out;
   for (const ObserverGroup& g : c.acoustics.observers) {
-    const acoustics::ObserverSet obs = observers_from_case(g);
+    const acoustics::ObserverSet obs = acoustics::observer_set(g, c.operating.shaft_angle);
     const acoustics::NoiseResult r = acoustics::evaluate_noise(src, obs, medium, motion, grid);
     out.push_back(acoustics::write_noise_group((out_dir / "noise" / g.name).string(), g.name, obs,
                                                r, c.rotor.blades, c.rotor.radius, c.outputs.plots));

@@ -1,6 +1,5 @@
 #pragma once
-// What joins the panel solver to the acoustics: the case's observer groups as microphone sets, and
-// a recorder that turns each time step's blade surfaces and pressure jumps into a frame of the
+// What joins the panel solver to the acoustics: a recorder that turns each time step's blade surfaces and pressure jumps into a frame of the
 // FW-H surface source history (each mean-surface panel an acoustic source, thickness from virtual
 // upper and lower panels of the section's thickness, the paper sec. 4 and Fig. 9).
 #include <vector>
@@ -17,8 +16,6 @@ class RotorSolver;
 }
 
 namespace rw::coupling {
-
-acoustics::ObserverSet observers_from_case(const ObserverGroup& group);
 
 // Noise of one recorded revolution on every observer group of the case, written into
 // out_dir/noise/<group>/ with out_dir/noise/summary.json. free_stream: the tunnel flow in hub axes

@@ -70,7 +70,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   const double R = c.rotor.radius, omega = c.operating.omega;
   const int nb = s.aero().blades();
   const bool acoustic = c.acoustics.enabled && !c.acoustics.observers.empty();
-  const int cp_every = static_cast<int>(std::lround(c.schedule.checkpoint_every_revolutions));
+  const int cp_every = c.schedule.checkpoint_every_revolutions;
   const double chord = c.rotor.stations.chord.empty() ? 1.0 : c.rotor.stations.chord.back();
   const double q_ref = c.operating.density * std::pow(omega * R, 2) * chord * R;
 

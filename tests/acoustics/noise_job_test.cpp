@@ -90,7 +90,7 @@ TEST(NoiseJob, Uh1hHoverThicknessWritesHistoriesLevelsAndPlots) {
 // peak-to-peak (the library path is checked over all 44 histories in anopp2_comparison_test.cpp).
 TEST(NoiseJob, Anopp2RotorJobMatchesAnopp2) {
   const std::string out = scratch("anopp2_job");
-  run_noise_job(test::source_path("cases/anopp2_rotor_2200rpm.yaml"), out);
+  run_noise_job(test::source_path("cases/noise/anopp2_rotor_2200rpm.yaml"), out);
   const double period = 60.0 / 2200.0;
   const char* refs[] = {"anopp2_const_vel_omega11.csv", "anopp2_const_vel_omega11_theta-45.csv"};
   for (int o = 0; o < 2; ++o) {
@@ -128,7 +128,7 @@ TEST(NoiseJob, MisspelledKeyIsRejectedWithFileLineAndKey) {
                  "source: {type: rigid_blade, radius_m: 1, chord_m: 0.1, "
                  "thickness_ratio: 0.1}\n"
                  "frame: {type: flight}\n"
-                 "observers: [{name: a, type: point, positions_m: [3, 0, 0]}]\n");
+                 "observers: [{name: a, kind: point, position: [3, 0, 0]}]\n");
   try {
     run_noise_job(job, d + "/out");
     FAIL() << "no InputError";
@@ -150,14 +150,14 @@ TEST(NoiseJob, BadObserverTripleAndCompactFileAreRejected) {
       "source: {type: compact_line, file: loads.csv}\n"
       "frame: {type: flight}\n";
   const std::string job1 = write_file(
-      d, "job1.yaml", base + "observers:\n  - {name: a, type: point, positions_m: [3, 0]}\n");
+      d, "job1.yaml", base + "observers:\n  - {name: a, kind: point, position: [3, 0]}\n");
   try {
     run_noise_job(job1, d + "/out1");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("job1.yaml:"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("positions_m"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("observers[0].position"), std::string::npos) << msg;
   }
   // A bad compact-line file: the error names the file, line 3 and the column.
   try {
@@ -203,7 +203,7 @@ TEST(NoiseJob, GroundFixedObserversOfMovingHubAreRejected) {
       "rotor: {blades: 2, speed_rpm: 1000}\n"
       "source: {type: rigid_blade, radius_m: 1, chord_m: 0.1, thickness_ratio: 0.1}\n"
       "frame: {type: flight, hub_velocity_m_s: [30, 0, 0], observers_move_with_hub: false}\n"
-      "observers: [{name: a, type: point, positions_m: [3, 0, 0]}]\n");
+      "observers: [{name: a, kind: point, position: [3, 0, 0]}]\n");
   try {
     run_noise_job(job, d + "/out");
     FAIL() << "no InputError";

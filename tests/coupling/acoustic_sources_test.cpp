@@ -13,7 +13,7 @@
 namespace rw::coupling {
 namespace {
 
-TEST(ObserversFromCase, GridSpansOriginToOriginPlusBothEdges) {
+TEST(ObserverSet, GridSpansOriginToOriginPlusBothEdges) {
   ObserverGroup g;
   g.kind = ObserverKind::grid;
   g.origin = {-4.0, -2.69, -2.215};
@@ -21,7 +21,7 @@ TEST(ObserversFromCase, GridSpansOriginToOriginPlusBothEdges) {
   g.axis_v = {0.0, 5.39, 0.0};
   g.count_u = 17;
   g.count_v = 13;
-  const acoustics::ObserverSet s = observers_from_case(g);
+  const acoustics::ObserverSet s = acoustics::observer_set(g);
   ASSERT_EQ(s.positions_m.size(), 221u);
   double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
   for (const Vec3& p : s.positions_m) {
@@ -33,6 +33,29 @@ TEST(ObserversFromCase, GridSpansOriginToOriginPlusBothEdges) {
   EXPECT_NEAR(xmax, 4.0, 1e-12);
   EXPECT_NEAR(ymin, -2.69, 1e-12);
   EXPECT_NEAR(ymax, 2.70, 1e-12);
+}
+
+// The HART II plane is level in the tunnel, 2.215 m below the hub; with the shaft tilted aft by
+// 5.3 deg it is tilted in hub axes: its centre moves to (2.215 sin a, 0, -2.215 cos a) and its
+// streamwise edge to (cos a, 0, sin a), the direction of the tunnel flow in hub axes.
+TEST(ObserverSet, TunnelCoordinatesTurnIntoHubAxesByTheShaftAngle) {
+  ObserverGroup g;
+  g.kind = ObserverKind::grid;
+  g.origin = {-4.0, -2.69, -2.215};
+  g.axis_u = {8.0, 0.0, 0.0};
+  g.axis_v = {0.0, 5.39, 0.0};
+  g.count_u = 17;
+  g.count_v = 13;
+  const double a = 5.3 * deg;
+  const acoustics::ObserverSet s = acoustics::observer_set(g, a);
+  const Vec3 centre = 0.5 * (s.positions_m.front() + s.positions_m.back());
+  EXPECT_NEAR(centre.x, 2.215 * std::sin(a), 1e-12);
+  EXPECT_NEAR(centre.y, 0.005, 1e-12);
+  EXPECT_NEAR(centre.z, -2.215 * std::cos(a), 1e-12);
+  EXPECT_NEAR(s.u_axis.x, std::cos(a), 1e-12);
+  EXPECT_NEAR(s.u_axis.z, std::sin(a), 1e-12);
+  for (const Vec3& p : s.positions_m)  // every microphone stays 2.215 m below the hub in the tunnel
+    EXPECT_NEAR(-std::sin(a) * p.x + std::cos(a) * p.z, -2.215, 1e-12);
 }
 
 // A hovering rotor at zero pitch with a symmetric section: the surfaces the panel solver places
