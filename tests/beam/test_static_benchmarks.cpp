@@ -150,6 +150,8 @@ TEST(BeamStatic, BatheBolourchiCurvedCantilever) {
   // (-23.5602, 13.6045, 53.4749) agrees to 1e-6 with an independent shooting solution of the
   // continuum equations for the stated properties (bathe_bolourchi_shooting.py, run by hand); the
   // 0.3 % gap to the spectral codes is in the reference's modelling, not in the discretisation.
+  const double shooting[] = {-23.5602, 13.6045, 53.4749};  // bathe_bolourchi_shooting.py, 4 digits
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(rich[k], shooting[k], 1e-3) << "component " << k;
   const double ref[] = {-23.6459716, 13.7208006, 53.5776451};
   double gap = 0.0;
   for (int k = 0; k < 3; ++k) gap += (rich[k] - ref[k]) * (rich[k] - ref[k]);

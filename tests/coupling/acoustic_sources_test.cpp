@@ -62,8 +62,9 @@ TEST(ObserverSet, TunnelCoordinatesTurnIntoHubAxesByTheShaftAngle) {
 // step by step, recorded as acoustic sources, must give the thickness noise of the acoustics'
 // own rigid-blade description of the same blade (same cosine chordwise and uniform spanwise
 // mesh). Geometry, centroid velocities, chord directions or the azimuth origin wrong in the
-// recorder would change the pulse by O(1); both use identical panels, so the waveforms agree to
-// rounding and to the source-time sampling, well inside 1 % of the peak-to-peak pressure.
+// recorder would change the pulse by O(1); both mesh the blade alike but build panel centroids
+// and thickness facets in slightly different ways, so the waveforms differ slightly (measured 0.1 % of the peak-to-peak pressure); 1 % leaves room for that
+// and nothing else.
 TEST(SurfaceSourceRecorder, PanelSurfacesReproduceRigidBladeThicknessNoise) {
   Case c;
   c.name = "recorder";

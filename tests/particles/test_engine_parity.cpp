@@ -261,19 +261,31 @@ TEST_P(EngineParity, DistanceBoundIsADivergenceError) {
   }
 }
 
-// Asynchronous download returns exactly what is in the engine, after the queued work.
+// Asynchronous download returns the state after the queued work: with the Euler integrator the
+// positions after one step are x0 + dt u(x0), u from evaluate_rhs before the step, to float
+// rounding (1e-6 m on positions of order 1 m); a download of the state before the step would miss
+// by dt |u| >= 0.01 m, the free stream alone.
 TEST_P(EngineParity, DownloadAfterStepsMatchesState) {
   std::mt19937 rng(5);
-  auto engine = make();
-  engine->append(random_cloud(rng, 333, 0.1, 0.2).view());
-  engine->step(0.01, 0.0, {0.0, 0.0, 1.0});
+  ParticleOptions o;
+  o.integrator = Integrator::euler;
+  auto engine = make(o);
+  const ParticleArrays cloud = random_cloud(rng, 333, 0.1, 0.2);
+  engine->append(cloud.view());
+  const Vec3 stream{0.0, 0.0, 1.0};
+  std::vector<Vec3f> u, dalpha;
+  engine->evaluate_rhs(0.0, stream, u, dalpha);
+  const double dt = 0.01;
+  engine->step(dt, 0.0, stream);
   engine->begin_download();
   const ParticleArraysView v = engine->finish_download();
   ASSERT_EQ(v.count, 333u);
-  const ParticleDiagnostics d = engine->diagnostics();
-  double sum_z = 0.0;
-  for (std::size_t i = 0; i < v.count; ++i) sum_z += v.alpha_z[i];
-  EXPECT_NEAR(sum_z, d.total_vorticity.z, 1e-9);
+  const ParticleArraysView v0 = cloud.view();
+  for (std::size_t i = 0; i < v.count; ++i) {
+    EXPECT_NEAR(v.x[i], v0.x[i] + dt * u[i].x, 1e-6) << i;
+    EXPECT_NEAR(v.y[i], v0.y[i] + dt * u[i].y, 1e-6) << i;
+    EXPECT_NEAR(v.z[i], v0.z[i] + dt * u[i].z, 1e-6) << i;
+  }
 }
 
 RW_INSTANTIATE_FOR_BACKENDS(EngineParity);
