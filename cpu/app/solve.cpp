@@ -86,6 +86,8 @@ std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
     dir.log("CT " + std::to_string(r.ct) + ", tip flap " + std::to_string(r.tip_flap_mean_m) +
             " m, periodic " + (r.periodic ? "yes" : "no") + ", " + std::to_string(r.particles) +
             " particles after " + std::to_string(r.steps) + " steps");
+    // The summary above is kept; the run still counts as failed.
+    if (!r.noise_error.empty()) throw Error("acoustics: " + r.noise_error);
     return "completed";
   }
   // Acoustic sources of the last revolution, recorded as the rigid run goes.

@@ -230,8 +230,14 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   sum.steps = step;
   sum.revolutions = static_cast<double>(step) / per_rev;
   sum.particles = s.aero().wake()->count();
-  if (acoustic && last_sources.frames.size() == static_cast<std::size_t>(per_rev))
-    sum.noise = write_case_noise(c, s.aero().kinematics().free_stream(), last_sources, out_dir);
+  // The aeroelastic results stand on their own: a failure of the noise step is reported with them.
+  if (acoustic && last_sources.frames.size() == static_cast<std::size_t>(per_rev)) {
+    try {
+      sum.noise = write_case_noise(c, s.aero().kinematics().free_stream(), last_sources, out_dir);
+    } catch (const std::exception& e) {
+      sum.noise_error = e.what();
+    }
+  }
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }

@@ -12,6 +12,7 @@
 // A restart (restart_from = a checkpoint file) continues the run from it; rows written before
 // the checkpoint are carried over from out_dir's files, so the outputs read as one run.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "common/backend.hpp"
@@ -42,6 +43,7 @@ struct CoupledRunSummary {
   double revolutions = 0.0;
   std::size_t particles = 0;
   std::vector<acoustics::NoiseSummary> noise;
+  std::string noise_error;  // why the noise of the last revolution could not be computed, if so
   double wall_s = 0.0;
 };
 
