@@ -133,28 +133,9 @@ void target_range(const SourceArrays& s, const TargetArrays& t, const PairOutput
   }
 }
 
-void wl_range(PairMode m, const SourceArrays& s, const TargetArrays& t, const PairOutputs& o,
-              std::size_t b, std::size_t e) {
-  constexpr Kernel K = Kernel::winckelmans_leonard;
-  switch (m) {
-    case PairMode::velocity:
-      target_range<K, PairMode::velocity>(s, t, o, b, e);
-      break;
-    case PairMode::transposed:
-      target_range<K, PairMode::transposed>(s, t, o, b, e);
-      break;
-    case PairMode::classical:
-      target_range<K, PairMode::classical>(s, t, o, b, e);
-      break;
-    case PairMode::gradient:
-      target_range<K, PairMode::gradient>(s, t, o, b, e);
-      break;
-  }
-}
-
-void gaussian_range(PairMode m, const SourceArrays& s, const TargetArrays& t, const PairOutputs& o,
-                    std::size_t b, std::size_t e) {
-  constexpr Kernel K = Kernel::gaussian;
+template <Kernel K>
+void kernel_range(PairMode m, const SourceArrays& s, const TargetArrays& t, const PairOutputs& o,
+                  std::size_t b, std::size_t e) {
   switch (m) {
     case PairMode::velocity:
       target_range<K, PairMode::velocity>(s, t, o, b, e);
@@ -188,9 +169,9 @@ void pair_interactions(Kernel kernel, PairMode mode, const SourceArrays& sources
     const std::size_t b = std::size_t(c) * chunk;
     const std::size_t e = b + chunk < targets.count ? b + chunk : targets.count;
     if (kernel == Kernel::winckelmans_leonard) {
-      wl_range(mode, sources, targets, out, b, e);
+      kernel_range<Kernel::winckelmans_leonard>(mode, sources, targets, out, b, e);
     } else {
-      gaussian_range(mode, sources, targets, out, b, e);
+      kernel_range<Kernel::gaussian>(mode, sources, targets, out, b, e);
     }
   }
 }
