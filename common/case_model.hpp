@@ -121,6 +121,21 @@ struct WakeModel {
   Diffusion diffusion = Diffusion::none;
   double core_size_factor = 1.0;       // core = factor * local panel size at release
   double near_wake_length = 0.25;      // fraction of the panel's distance travelled per step
+  // Shed edges are split into particles about as far apart as the shed rows, up to this many:
+  // 6 resolves the shed vortex of a cosine-spaced blade at rotor steps of 5 deg and more; at 1 deg
+  // the rows are ten times closer than the strips are wide, and 1 or 2 keeps the count per step
+  // close to that of the trailing lines.
+  int max_shed_particles_per_edge = 6;
+  // No particle core below what the particle step can integrate: at release for the blade's
+  // strongest circulation, after every step for the particle's own strength
+  // (common/particle_stability.hpp). Off reproduces the panel-size cores alone.
+  bool step_limited_cores = true;
+  // A particle stronger than this many times the strongest one released stops the run (0 = never).
+  // Rotor wakes stretch their filaments a few times (the helix widens, vortices pair); the root
+  // vortices of long hover runs reached 70x before they blew up. Far beyond that the wake no longer
+  // resolves the stretching (particles cut by a blade or crowding the hub) and the loads it
+  // induces are not to be trusted.
+  double max_stretch = 1000.0;
   double prune_age = 0.0;              // s, 0 = never
   double prune_radius = 0.0;           // m, 0 = never (distance from the hub)
   double prune_min_strength = 0.0;     // m^3/s

@@ -49,6 +49,9 @@ struct ParticleOptions {
   Integrator integrator = Integrator::heun;
   Diffusion diffusion = Diffusion::none;
   double kinematic_viscosity_m2_s = 0.0;  // nu, used by Diffusion::core_spreading
+  // After every step, grow each core that is smaller than the step can integrate for the particle's
+  // own strength (common/particle_stability.hpp).
+  bool limit_cores_to_step = false;
 
   // Blow-up guards checked after every step (DivergenceError when violated):
   // any non-finite position, strength or core size; max |alpha| above an absolute bound; max

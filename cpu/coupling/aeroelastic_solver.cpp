@@ -118,9 +118,10 @@ void AeroelasticSolver::advance() {
   update_deflections(t + m_dt);
   if (!free_wake_active(n) && m_aero->wake()->count() > 0) {
     particles::PruneCriteria pc;
-    // One revolution (see the header); batches are released at whole steps, so the limit sits
-    // half a step off them, out of reach of the rounding of single-precision birth times.
-    pc.max_age_s = (m_per_rev + 0.5) * m_dt;
+    // Within one radius of the disc edge (see the header).
+    const double r = 2.0 * m_case.rotor.radius;
+    pc.use_box = true;
+    pc.keep_box = particles::Box{Vec3{-r, -r, -r}, Vec3{r, r, r}};
     m_aero->wake()->prune(pc, m_aero->time());
   }
   ++m_steps;

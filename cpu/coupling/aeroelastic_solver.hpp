@@ -20,10 +20,14 @@
 // and both bending slopes) of the reference line, with their rates.
 //
 // Wake before schedule.wake_start_revolution: particles are released and convected as usual but
-// truncated to an age of one revolution. The ramp and the structural transient need the inflow of
-// the near wake and of the first tip-vortex passage; the older wake of that transient state
-// carries no information about the periodic solution and would only cost time. From the start
-// revolution on the wake grows freely (subject to the case's own pruning).
+// dropped once they leave a cube of two radii around the hub, one radius beyond the disc edge.
+// The ramp and the structural transient need the inflow of the near wake and of the first
+// tip-vortex passages; the older wake of that transient state carries no information about the
+// periodic solution and would only cost time. The cut lies off the disc: a truncation by age (one
+// revolution, as before) cuts the wake of a slow descent over the disc itself (in one revolution
+// the HART II wake travels 1.9 m, less than the disc's diameter), where the blades would meet
+// vortex lines that end in mid-air. From the start revolution on the wake grows freely (subject
+// to the case's own pruning).
 //
 // Lag damping. The beam has no structural damping and the aerodynamic damping of lag is weak,
 // so the first lag mode (below 1.5/rev on a soft-in-plane hingeless blade, 1.15/rev for the

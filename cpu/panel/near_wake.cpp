@@ -5,9 +5,11 @@
 
 namespace rw::panel {
 
-NearWake::NearWake(int blades, int ns, double length_factor, double core_factor)
+NearWake::NearWake(int blades, int ns, double length_factor, double core_factor,
+                   int max_shed_per_edge)
     : m_blades(blades),
       m_ns(ns),
+      m_max_shed_per_edge(max_shed_per_edge),
       m_length_factor(length_factor),
       m_core_factor(core_factor),
       m_end(blades, std::vector<Vec3>(ns + 1)),

@@ -14,17 +14,21 @@
 //    (Gamma = 0 beyond root and tip);
 //  - shed vorticity: the edge M_j M_{j+1} of strip j, summing the released region's far edge and
 //    the previous region's near edge (which travelled with the markers);
-//  a shed edge's vorticity (circulation x edge vector) is split over a few particles along it, so
-//  that they are about as far apart along the span as the shed rows are apart streamwise (the
-//  shed vortex behind a trailing edge is then resolved at the step's length, not the strip's
-//  width: Wagner's lift build-up depends on it); trailing edges give one particle each;
+//  a shed edge's vorticity (circulation x edge vector) is split over a few particles along it
+//  (WakeModel::max_shed_particles_per_edge at most), so that they are about as far apart along
+//  the span as the shed rows are apart streamwise (the shed vortex behind a trailing edge is then
+//  resolved at the step's length, not the strip's width: Wagner's lift build-up depends on it);
+//  trailing edges give one particle each;
 //  - the released region's near edge stays a "pending" line vortex on E^n until the next release,
 //    where together with the strip's far edge it forms the newest shed vorticity
 //    Gamma^{n-1} - Gamma^n.
 // Every placement scales with dt (E at eps V dt behind the trailing edge, particles between E and
 // the convected markers), so the wake converges as dt -> 0. Core size: core_size_factor times the
 // larger of the particle spacing along the edge and the row spacing across it (the local size of
-// the released wake panel), so that the particle sheet overlaps.
+// the released wake panel), so that the particle sheet overlaps, and at least the core that the
+// particle step can integrate for the blade's strongest bound circulation (particle_stability.hpp:
+// the cosine-refined tip and root strips are a few mm wide, too narrow for a tip vortex at 1 deg
+// steps).
 #include <cstdint>
 #include <vector>
 
@@ -46,7 +50,8 @@ constexpr int tag_node(std::int32_t tag) { return tag & 0xffff; }
 
 class NearWake {
  public:
-  NearWake(int blades, int ns, double length_factor, double core_factor);
+  // max_shed_per_edge: at most this many particles per shed edge (see above).
+  NearWake(int blades, int ns, double length_factor, double core_factor, int max_shed_per_edge);
 
   // Far edge of the strip for the surface at the current time, from its trailing edge.
   void place_strip(int blade, const SurfacePanels& s, const Vec3& free_stream, double dt);
@@ -56,9 +61,10 @@ class NearWake {
   const std::vector<std::vector<Vec3>>& strip_ends() const { return m_end; }
 
   // Releases the region between strip end and markers (see above) into `out`, with the strip
-  // strengths of the previous step te_gamma_prev (ns values). No-op before markers exist.
+  // strengths of the previous step te_gamma_prev (ns values), no core below min_core (m).
+  // No-op before markers exist.
   void release(int blade, const SurfacePanels& s, const double* te_gamma_prev, double time_s,
-               particles::ParticleArrays& out);
+               double min_core, particles::ParticleArrays& out);
   // Pending near edges of the latest release, as sharp segments (see release()), or with core
   // core_per_strip[j] (m) where given (the particles' field: same core as the strip's far edge
   // that the pending line cancels).
@@ -69,7 +75,7 @@ class NearWake {
   bool has_markers() const { return m_has_markers; }
 
  private:
-  int m_blades, m_ns;
+  int m_blades, m_ns, m_max_shed_per_edge;
   double m_length_factor, m_core_factor;
   std::vector<std::vector<Vec3>> m_end, m_markers;
   bool m_has_markers = false;

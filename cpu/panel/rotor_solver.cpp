@@ -78,7 +78,7 @@ RotorSolver::RotorSolver(const Case& c, std::unique_ptr<PanelKernels> kernels,
       m_engine(std::move(engine)),
       m_polars(std::move(polars)),
       m_near(std::max(c.rotor.blades, 1), c.discretisation.spanwise_panels, c.wake.near_wake_length,
-             c.wake.core_size_factor) {
+             c.wake.core_size_factor, c.wake.max_shed_particles_per_edge) {
   m_system.set_reuse(options.reuse_factorisation);
   const int nb = std::max(c.rotor.blades, 1);
   if (options.time_step > 0.0) {
@@ -274,7 +274,7 @@ void RotorSolver::set_state(const RotorSolverState& s) {
     std::vector<double> g(ns, 0.0);
     for (int j = 0; pending && j < ns; ++j)
       g[j] = s.gamma_prev[static_cast<std::size_t>(b) * nc * ns + j * nc + nc - 1];
-    m_near.release(b, te, g.data(), s.time, discarded);
+    m_near.release(b, te, g.data(), s.time, 0.0, discarded);
   }
   std::size_t k = 0;
   for (auto& line : m_near.markers())

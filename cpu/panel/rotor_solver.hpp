@@ -167,6 +167,9 @@ class RotorSolver {
   std::vector<SurfacePanels> m_surface;
   std::vector<double> m_signature, m_factored_signature;  // rotating-frame geometry
   std::vector<double> m_gamma, m_gamma_prev;
+  // max |alpha| of all particles released so far (m^3/s): the reference of the stretching guard.
+  // Not part of the saved state: after a restart it is rebuilt from the releases that follow.
+  double m_strongest_release = 0.0;
   std::vector<std::vector<double>> m_dp;
   std::vector<std::vector<SectionLoad>> m_sections;
   StepTimings m_timings;

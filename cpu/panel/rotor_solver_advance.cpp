@@ -1,9 +1,12 @@
 // One unsteady time step of the rotor (DESIGN.md, data flow steps 1-6): kept apart from the
 // steady solve because it drives the particle engine.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "common/error.hpp"
+#include "common/particle_stability.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 
 namespace rw::panel {
@@ -36,10 +39,19 @@ void RotorSolver::start_advance() {
     for (int b = 0; b < blades(); ++b) {
       const SurfacePanels& s = m_surface[b];
       std::vector<double> te(s.ns);
-      for (int j = 0; j < s.ns; ++j)
+      double strongest = 0.0;
+      for (int j = 0; j < s.ns; ++j) {
         te[j] = m_gamma[static_cast<std::size_t>(b) * s.panels() + j * s.nc + s.nc - 1];
-      m_near.release(b, s, te.data(), t, batch);
+        strongest = std::max(strongest, std::abs(te[j]));
+      }
+      const particles::ParticleOptions& o = m_engine->options();
+      const double floor = m_case.wake.step_limited_cores
+                               ? particles::stable_core(strongest, m_dt, o.kernel, o.integrator)
+                               : 0.0;
+      m_near.release(b, s, te.data(), t, floor, batch);
     }
+    for (std::size_t k = 0; k < batch.size(); ++k)
+      m_strongest_release = std::max(m_strongest_release, norm(batch.alpha(k)));
     if (batch.size() > 0) m_engine->append(batch.view());
   }
   m_timings.geometry += seconds_since(clock);
@@ -130,7 +142,17 @@ void RotorSolver::start_advance() {
 
 void RotorSolver::wake_step(double t, const Vec3& u_inf) {
   auto clock = Clock::now();
-  m_engine->step(m_dt, t, u_inf);
+  const particles::ParticleDiagnostics d = m_engine->step(m_dt, t, u_inf);
+  const double bound = m_case.wake.max_stretch;
+  if (bound > 0.0 && m_strongest_release > 0.0 && d.max_alpha > bound * m_strongest_release) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "vortex-particle step from t = %.6g s: max |alpha| = %.3g m^3/s, %.0f times the "
+                  "strongest particle released (bound %.0f): the wake is stretched beyond what it "
+                  "resolves; enlarge the cores (wake.core_size_factor) or shorten the step",
+                  t, d.max_alpha, d.max_alpha / m_strongest_release, bound);
+    throw DivergenceError(buf);
+  }
   const WakeModel& w = m_case.wake;
   if (w.prune_age > 0.0 || w.prune_radius > 0.0 || w.prune_min_strength > 0.0) {
     particles::PruneCriteria pc;

@@ -20,6 +20,7 @@ particles::ParticleOptions particle_options(const Case& c) {
   o.diffusion = w.diffusion == Diffusion::core_spreading ? particles::Diffusion::core_spreading
                                                          : particles::Diffusion::none;
   o.kinematic_viscosity_m2_s = c.operating.kinematic_viscosity;
+  o.limit_cores_to_step = w.step_limited_cores;
   return o;
 }
 

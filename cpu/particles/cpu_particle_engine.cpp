@@ -10,6 +10,7 @@
 #include "common/particle_engine.hpp"
 #include "common/particle_guards.hpp"
 #include "common/particle_integrators.hpp"
+#include "common/particle_stability.hpp"
 #include "cpu/particles/host_diagnostics.hpp"
 #include "cpu/particles/pair_interactions.hpp"
 
@@ -89,6 +90,13 @@ class CpuParticleEngine final : public ParticleEngine {
           y[i] += B * dq[i];
         }
       }
+    }
+    if (m_options.limit_cores_to_step) {
+      const float q = float(core_limit_coefficient(dt, m_options.kernel, m_options.integrator));
+      float* __restrict s = m_state[6].data();
+#pragma omp parallel for schedule(static) if (n > 200000)
+      for (std::size_t i = 0; i < n; ++i)
+        s[i] = step_limited_core(s[i], m_state[3][i], m_state[4][i], m_state[5][i], q);
     }
     const ParticleDiagnostics d = cpu::host_diagnostics(particles());
     check_guards(d, m_options, m_max_alpha, time, dt);

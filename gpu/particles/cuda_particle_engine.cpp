@@ -11,6 +11,7 @@
 #include "common/particle_engine.hpp"
 #include "common/particle_guards.hpp"
 #include "common/particle_integrators.hpp"
+#include "common/particle_stability.hpp"
 #include "gpu/particles/device_buffer.cuh"
 #include "gpu/particles/pair_kernels.cuh"
 #include "gpu/particles/particle_ops.cuh"
@@ -149,6 +150,9 @@ class CudaParticleEngine final : public ParticleEngine {
       for (int f = 0; f < kFields; ++f) k.f[f] = m_rhs[f].get();
       gpu::low_storage_update(y, dq, k, float(tab.A[st]), float(tab.B[st]), float(dt), m_n, s);
     }
+    if (m_options.limit_cores_to_step)
+      gpu::limit_cores(y, float(core_limit_coefficient(dt, m_options.kernel, m_options.integrator)),
+                       m_n, s);
     const ParticleDiagnostics d = diagnostics(false);
     check_guards(d, m_options, m_max_alpha, time, dt);
     m_max_alpha = d.max_alpha;

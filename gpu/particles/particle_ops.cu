@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cub/device/device_select.cuh>
 
+#include "common/particle_stability.hpp"
 #include "common/vec3.hpp"
 #include "gpu/particles/particle_ops.cuh"
 
@@ -161,6 +162,11 @@ __global__ void linear_flow_kernel(const float* x, const float* y, const float* 
     for (int k = 0; k < 9; ++k) g.p[k][i] += a.L[k];
 }
 
+__global__ void limit_cores_kernel(Fields7 y, float q, std::size_t n) {
+  const std::size_t i = blockIdx.x * std::size_t(blockDim.x) + threadIdx.x;
+  if (i < n) y.f[6][i] = step_limited_core(y.f[6][i], y.f[3][i], y.f[4][i], y.f[5][i], q);
+}
+
 }  // namespace
 
 void fill(float* p, float value, std::size_t n, cudaStream_t stream) {
@@ -173,6 +179,12 @@ void low_storage_update(const Fields7& y, const Fields7& dq, const Fields7& k, f
                         float dt, std::size_t n, cudaStream_t stream) {
   if (n == 0) return;
   update_kernel<<<blocks_for(n), kBlock, 0, stream>>>(y, dq, k, A, B, dt, n);
+  RW_CUDA_CHECK_LAUNCH();
+}
+
+void limit_cores(const Fields7& y, float q, std::size_t n, cudaStream_t stream) {
+  if (n == 0) return;
+  limit_cores_kernel<<<blocks_for(n), kBlock, 0, stream>>>(y, q, n);
   RW_CUDA_CHECK_LAUNCH();
 }
 

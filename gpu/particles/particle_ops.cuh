@@ -23,6 +23,9 @@ void fill(float* p, float value, std::size_t n, cudaStream_t stream);
 void low_storage_update(const Fields7& y, const Fields7& dq, const Fields7& k, float A, float B,
                         float dt, std::size_t n, cudaStream_t stream);
 
+// sigma <- step_limited_core(sigma, alpha, q) (common/particle_stability.hpp).
+void limit_cores(const Fields7& y, float q, std::size_t n, cudaStream_t stream);
+
 // dsigma/dt = nu / sigma (core spreading) or 0.
 void core_rhs(const float* sigma, float* dsigma, float nu, std::size_t n, cudaStream_t stream);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/particle_stability.hpp"
 #include "common/units.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 #include "tests/panel/caradonna_tung_case.hpp"
@@ -94,6 +95,39 @@ TEST(RotorSolver, RefinementOnEarlierFactorisationsMatchesFactoringEveryStep) {
       "[measured] refinement: %d factorisations in 36 steps, %ld corrections, worst "
       "relative difference %.1e\n",
       reused.factorisations(), reused.refinements(), worst);
+}
+
+// The cosine-spaced tip and root strips of Caradonna-Tung at 2 deg steps are narrower than the core
+// the particle step can integrate for the blade's strongest circulation: the newest particles then
+// sit on that floor (stable_core of the trailing-edge strengths they were released with, FP32
+// cores: 1e-6 relative) and none below it.
+TEST(RotorSolver, ReleasedCoresAreNoSmallerThanTheStepCanIntegrate) {
+  const Case c = testing::caradonna_tung(8.0, 3, 12, 2.0, 1.0);
+  RotorSolver s(c, Backend::cpu);
+  for (int k = 0; k < 6; ++k) s.advance();
+  const RotorSolverState st = s.state();
+  const int nc = c.discretisation.chordwise_panels, ns = c.discretisation.spanwise_panels;
+  particles::ParticleArrays a;
+  s.wake()->download(a);
+  const particles::ParticleOptions& o = s.wake()->options();
+  const double newest = s.time() - s.dt();
+  int newest_count = 0, on_floor = 0;
+  for (int b = 0; b < s.blades(); ++b) {
+    double strongest = 0.0;
+    for (int j = 0; j < ns; ++j)
+      strongest = std::max(strongest, std::abs(st.gamma_prev[b * nc * ns + j * nc + nc - 1]));
+    const double floor = particles::stable_core(strongest, s.dt(), o.kernel, o.integrator);
+    ASSERT_GT(floor, 0.0);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (std::abs(a.birth_time[k] - newest) > 1e-6 * newest || panel::tag_blade(a.tag[k]) != b)
+        continue;
+      ++newest_count;
+      EXPECT_GE(a.sigma[k], floor * (1.0 - 1e-6)) << k;
+      if (std::abs(a.sigma[k] - floor) < 1e-6 * floor) ++on_floor;
+    }
+  }
+  EXPECT_GT(newest_count, 0);
+  EXPECT_GT(on_floor, 0);
 }
 
 }  // namespace

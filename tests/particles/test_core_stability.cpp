@@ -1,0 +1,123 @@
+// The smallest core a particle step can integrate (common/particle_stability.hpp): its two premises
+// checked on a straight filament of particles, the release floor's formula checked against them.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "common/particle_stability.hpp"
+#include "tests/particles/engine_fixture.hpp"
+
+namespace rw::particles::test {
+namespace {
+
+class CoreStability : public EngineTest {};
+
+constexpr double kGamma = 1.0;  // m^2/s
+constexpr double kSigma = 0.1;  // m
+constexpr double kSpacing = 0.5 * kSigma;
+constexpr int kParticles = 400;  // 20 m of filament along z, centred on the origin
+
+// Straight filament along z; the strengths tilted by `tilt` (radians) about y, alternately to +x
+// and -x. A uniform tilt would not turn: the transposed scheme conserves the sum of the strengths,
+// and along a uniform filament every particle would keep its own.
+ParticleArrays filament(double tilt) {
+  ParticleArrays a;
+  const double s = kGamma * kSpacing;
+  for (int k = 0; k < kParticles; ++k) {
+    const double z = (k - 0.5 * (kParticles - 1)) * kSpacing;
+    const double t = k % 2 ? tilt : -tilt;
+    a.push_back({0.0, 0.0, z}, {s * std::sin(t), 0.0, s * std::cos(t)}, kSigma);
+  }
+  return a;
+}
+
+// Largest strength component across the axis over the middle fifth of the filament, where the
+// open ends (10 m away) do not reach.
+double max_across(const ParticleArrays& a) {
+  double m = 0.0;
+  for (std::size_t k = 2 * kParticles / 5; k < 3 * kParticles / 5; ++k)
+    m = std::max(m, std::hypot(double(a.alpha_x[k]), double(a.alpha_y[k])));
+  return m;
+}
+
+// The filament turns the fluid near its axis at Omega = c_k Gamma / (2 sigma^2), c_k the line
+// integral of the kernel's smoothing function: u(d) = Omega d at d = sigma / 100 to 0.5 %
+// (the spacing of sigma / 2 sums the smooth kernel to far better; FP32 velocities ~1e-6 relative).
+TEST_P(CoreStability, FilamentTurnsItsAxisAtTheStatedRate) {
+  for (Kernel k : {Kernel::winckelmans_leonard, Kernel::gaussian}) {
+    ParticleOptions o;
+    o.kernel = k;
+    auto e = make(o);
+    e->append(filament(0.0).view());
+    const double d = 0.01 * kSigma;
+    std::vector<Vec3> pts{{d, 0.0, 0.0}}, u(1);
+    e->induced_velocity(pts, u);
+    const double omega = filament_centre_vorticity(k) * kGamma / (2.0 * kSigma * kSigma);
+    EXPECT_NEAR(u[0].y / d, omega, 5e-3 * omega) << "kernel " << static_cast<int>(k);
+    EXPECT_NEAR(u[0].x, 0.0, 1e-3 * omega * d);
+  }
+}
+
+// A strength tilted off the axis turns at Omega; below the scheme's reach along the imaginary axis
+// (Omega dt = 0.8 y_max) 30 steps leave the tilt within 30 % of its start (linear theory: Heun
+// x1.13, RK3 x0.17, observed 1.11 and 0.18), above it (Omega dt = 2 y_max) the tilt grows more
+// than tenfold (Heun: x61 in theory, 40 observed; RK3 6x per step). So the floor that keeps
+// Omega dt <= y_max (stable_core) marks where the step turns unstable; it is not a tuned value.
+TEST_P(CoreStability, TiltStaysBoundedBelowTheReachAndGrowsAboveIt) {
+  for (Integrator in : {Integrator::heun, Integrator::rk3_williamson}) {
+    ParticleOptions o;
+    o.integrator = in;
+    o.max_alpha_growth_per_step = std::numeric_limits<double>::infinity();  // growth is the point
+    const double omega = filament_centre_vorticity(o.kernel) * kGamma / (2.0 * kSigma * kSigma);
+    for (double fraction : {0.8, 2.0}) {
+      auto e = make(o);
+      const ParticleArrays start = filament(1e-3);
+      e->append(start.view());
+      const double dt = fraction * imaginary_axis_reach(in) / omega;
+      double growth = 0.0;  // largest over the steps; the unstable runs stop once past 10
+      for (int s = 0; s < 30 && growth <= 10.0; ++s) {
+        e->step(dt, s * dt, {});
+        ParticleArrays now;
+        e->download(now);
+        growth = std::max(growth, max_across(now) / max_across(start));
+      }
+      if (fraction < 1.0)
+        EXPECT_LT(growth, 1.3) << "integrator " << static_cast<int>(in);
+      else
+        EXPECT_GT(growth, 10.0) << "integrator " << static_cast<int>(in);
+    }
+    // The floor is the core at which this filament's turning sits exactly at the reach.
+    const double dt = 1e-3;
+    const double sigma = stable_core(kGamma, dt, o.kernel, in);
+    EXPECT_NEAR(filament_centre_vorticity(o.kernel) * kGamma / (2.0 * sigma * sigma) * dt,
+                imaginary_axis_reach(in), 1e-12);
+  }
+}
+
+// The engine's limit after a step: a strong particle of small core grows to sigma^3 = q |alpha|
+// (FP32: 1e-5 relative), a weak one 10 m away keeps its core; strengths are untouched (the two
+// particles induce ~1e-6 m/s on each other, so nothing turns or stretches measurably).
+TEST_P(CoreStability, LimitGrowsOnlyTheCoresTheStepCannotIntegrate) {
+  ParticleOptions o;
+  o.limit_cores_to_step = true;
+  auto e = make(o);
+  ParticleArrays a;
+  a.push_back({0.0, 0.0, 0.0}, {0.0, 0.0, 1e-2}, 1e-3);  // |alpha| dt / sigma^3 = 1e4 x dt
+  a.push_back({10.0, 0.0, 0.0}, {0.0, 0.0, 1e-6}, 0.1);
+  e->append(a.view());
+  const double dt = 1e-3;
+  e->step(dt, 0.0, {});
+  ParticleArrays out;
+  e->download(out);
+  const double q = core_limit_coefficient(dt, o.kernel, o.integrator);
+  EXPECT_NEAR(out.sigma[0], std::cbrt(q * 1e-2), 1e-5 * std::cbrt(q * 1e-2));
+  EXPECT_GT(out.sigma[0], 1e-3);
+  EXPECT_EQ(out.sigma[1], 0.1f);
+  EXPECT_NEAR(out.alpha_z[0], 1e-2, 1e-8);
+  EXPECT_NEAR(out.alpha_z[1], 1e-6, 1e-12);
+}
+
+}  // namespace
+RW_INSTANTIATE_FOR_BACKENDS(CoreStability);
+}  // namespace rw::particles::test
