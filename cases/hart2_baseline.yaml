@@ -61,6 +61,10 @@ discretisation:
   beam_elements: 20
 wake:
   prune_radius: 12.0
+  # One particle per shed edge: at 1 deg steps the shed rows are 4 mm apart (tip) while the strips
+  # are 4 to 80 mm wide, and the default split (up to 6) would make 527 particles per step instead
+  # of 244, all within the cores the step can integrate (2.4 cm) anyway.
+  max_shed_particles_per_edge: 1
 schedule:
   revolutions: 18
   load_ramp_revolutions: 3

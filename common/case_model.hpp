@@ -136,6 +136,9 @@ struct WakeModel {
   // resolves the stretching (particles cut by a blade or crowding the hub) and the loads it
   // induces are not to be trusted.
   double max_stretch = 1000.0;
+  // Particles that cross a blade's lifting surface during a step are put back on the side they
+  // came from (cpu/panel/surface_crossing.hpp).
+  bool push_out_crossings = true;
   double prune_age = 0.0;              // s, 0 = never
   double prune_radius = 0.0;           // m, 0 = never (distance from the hub)
   double prune_min_strength = 0.0;     // m^3/s

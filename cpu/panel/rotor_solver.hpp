@@ -124,6 +124,8 @@ class RotorSolver {
   double time() const { return m_time; }
   double load_time() const { return m_load_time; }
   double dt() const { return m_dt; }
+  // Particles put back on their side of a blade so far (wake.push_out_crossings).
+  std::size_t crossings() const { return m_crossings; }
   int steps() const { return m_steps; }
   int factorisations() const { return m_system.factorisations(); }
   int assemblies() const { return m_system.assemblies(); }
@@ -170,6 +172,7 @@ class RotorSolver {
   // max |alpha| of all particles released so far (m^3/s): the reference of the stretching guard.
   // Not part of the saved state: after a restart it is rebuilt from the releases that follow.
   double m_strongest_release = 0.0;
+  std::size_t m_crossings = 0;  // particles put back after crossing a blade (surface_crossing.hpp)
   std::vector<std::vector<double>> m_dp;
   std::vector<std::vector<SectionLoad>> m_sections;
   StepTimings m_timings;

@@ -8,12 +8,17 @@
 #include "common/error.hpp"
 #include "common/particle_stability.hpp"
 #include "cpu/panel/rotor_solver.hpp"
+#include "cpu/panel/surface_crossing.hpp"
 
 namespace rw::panel {
 namespace {
 using Clock = std::chrono::steady_clock;
 // Core of the blade, strip and pending segments in the field on the particles, in local chords.
 constexpr double kFieldCoreChords = 0.25;
+// Distance from the surface of a particle put back after crossing a blade, in local panel chords:
+// half a panel, about where the lattice's sharp collocation-point field gives way to the
+// smooth field of the rings.
+constexpr double kCrossingClearanceChords = 0.5;
 double seconds_since(Clock::time_point& t) {
   const Clock::time_point now = Clock::now();
   const double s = std::chrono::duration<double>(now - t).count();
@@ -142,7 +147,25 @@ void RotorSolver::start_advance() {
 
 void RotorSolver::wake_step(double t, const Vec3& u_inf) {
   auto clock = Clock::now();
+  const bool push_out = m_case.wake.push_out_crossings;
+  particles::ParticleArrays cloud;
+  std::vector<Vec3> before;
+  if (push_out) {
+    m_engine->download(cloud);
+    before.resize(cloud.size());
+    for (std::size_t k = 0; k < cloud.size(); ++k) before[k] = cloud.position(k);
+  }
   const particles::ParticleDiagnostics d = m_engine->step(m_dt, t, u_inf);
+  if (push_out) {
+    m_engine->download(cloud);
+    const CrossingCounts c =
+        push_out_crossings(m_surface, m_dt, before, cloud, kCrossingClearanceChords);
+    if (c.moved > 0) {
+      m_engine->clear();
+      m_engine->append(cloud.view());
+    }
+    m_crossings += c.moved;
+  }
   const double bound = m_case.wake.max_stretch;
   if (bound > 0.0 && m_strongest_release > 0.0 && d.max_alpha > bound * m_strongest_release) {
     char buf[320];

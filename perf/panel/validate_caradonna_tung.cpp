@@ -29,12 +29,15 @@ int main(int argc, char** argv) {
   std::vector<double> cl(ns, 0.0), rR(ns, 0.0);
   double ct = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the revolutions stay on record if a step throws
   for (int k = 0; k < steps; ++k) {
     s.advance();
     if ((k + 1) % per_rev == 0)
-      std::printf("revolution %d: CT %.5f, particles %zu, %.1f s\n", (k + 1) / per_rev,
-                  s.rotor_loads().ct, s.wake()->count(),
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::printf(
+          "revolution %d: CT %.5f, particles %zu, put back after crossing a blade %zu, "
+          "%.1f s\n",
+          (k + 1) / per_rev, s.rotor_loads().ct, s.wake()->count(), s.crossings(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (k < steps - per_rev) continue;
     ct += s.rotor_loads().ct / per_rev;
     for (int b = 0; b < s.blades(); ++b)

@@ -96,7 +96,8 @@ class Hart2Reduced(unittest.TestCase):
     # The only keys the reduced case may change (its header comment lists the same).
     ALLOWED = {"name", "description", "discretisation.chordwise_panels",
                "discretisation.spanwise_panels", "discretisation.azimuth_step",
-               "wake.core_size_factor", "wake.prune_radius", "schedule.revolutions",
+               "wake.core_size_factor", "wake.prune_radius", "wake.max_shed_particles_per_edge",
+               "schedule.revolutions",
                "schedule.load_ramp_revolutions", "schedule.wake_start_revolution",
                "schedule.periodicity_tolerance"}
 
