@@ -6,8 +6,8 @@
 // line integral of the kernel's smoothing function zeta (Winckelmans-Leonard: 15/(8 pi) x 16/15 =
 // 2/pi; Gaussian: 1/(2 pi)). The step stays bounded while Omega dt <= y_max, y_max the scheme's
 // reach along the imaginary axis:
-//   - third-order Runge-Kutta: sqrt(3), where it is exactly stable (|A(iy)|^2 = 1 - y^4/12 +
-//   y^6/36);
+//   - third-order Runge-Kutta: sqrt(3), up to which it is stable
+//     (|A(iy)|^2 = 1 - y^4/12 + y^6/36 <= 1);
 //   - second order: none (|A(iy)|^2 = 1 + y^4/4); y_max = 0.53 keeps the growth of the turned
 //     components below 1 % per step, and Euler (|A|^2 = 1 + y^2) 0.142 for the same 1 %.
 // Hence sigma_min = sqrt(c_k Gamma dt / (2 y_max)). A released sheet rolls up into vortices as

@@ -131,6 +131,7 @@ std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
                   t.outputs, t.noise, r.wall_s);
     dir.log(line);
     // The summary above is kept; the run still counts as failed.
+    if (!r.divergence.empty()) throw DivergenceError(r.divergence);
     if (!r.noise_error.empty()) throw Error("acoustics: " + r.noise_error);
     return "completed";
   }

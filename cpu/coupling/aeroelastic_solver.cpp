@@ -105,13 +105,22 @@ void AeroelasticSolver::advance() {
   m_aero->start_advance();
   const auto beam_start = std::chrono::steady_clock::now();
   const double t = load_time();
-  for (int b = 0; b < m_aero->blades(); ++b) {
-    const SpanLoads strips =
-        strip_loads(m_aero->section_loads(b), m_aero->node_radius(), m_aero->kinematics(),
-                    m_aero->azimuth(b), m_beams[b], m_frames);
-    m_applied[b] = element_loads(strips, m_beams[b], m_frames, ramp_factor(n));
-    add_lag_damping(b, m_applied[b]);
-    beam_step(b, m_applied[b], m_frames.beam_angle(panel_pitch(b, t + m_dt)));
+  try {
+    for (int b = 0; b < m_aero->blades(); ++b) {
+      const SpanLoads strips =
+          strip_loads(m_aero->section_loads(b), m_aero->node_radius(), m_aero->kinematics(),
+                      m_aero->azimuth(b), m_beams[b], m_frames);
+      m_applied[b] = element_loads(strips, m_beams[b], m_frames, ramp_factor(n));
+      add_lag_damping(b, m_applied[b]);
+      beam_step(b, m_applied[b], m_frames.beam_angle(panel_pitch(b, t + m_dt)));
+    }
+  } catch (...) {
+    // The wake step may still run on its worker: let it end before anyone reads the wake.
+    try {
+      m_aero->finish_advance();
+    } catch (...) {
+    }
+    throw;
   }
   m_beam_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - beam_start).count();
   m_aero->finish_advance();

@@ -110,7 +110,13 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     std::vector<TipDeflection> tips(nb);
     for (int b = 0; b < nb; ++b) tips[b] = s.tip(b);  // at t_n, what this step's mesh uses
     const auto advance_start = Clock::now();
-    s.advance();
+    try {
+      s.advance();
+    } catch (const DivergenceError& e) {
+      advance_s += seconds_since(advance_start);
+      sum.divergence = e.what();
+      break;
+    }
     advance_s += seconds_since(advance_start);
     const panel::RotorSolver& a = s.aero();
     const panel::RotorLoads L = a.rotor_loads();

@@ -57,6 +57,9 @@ struct CoupledRunSummary {
   std::size_t particles = 0;
   std::vector<acoustics::NoiseSummary> noise;
   std::string noise_error;  // why the noise of the last revolution could not be computed, if so
+  // Why a step diverged (the wake or the beams), if so: the run stops there, and everything
+  // above describes it up to that step (means and noise of the last whole revolution).
+  std::string divergence;
   double wall_s = 0.0;
   CoupledRunTimings timings;
 };

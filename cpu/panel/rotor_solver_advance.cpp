@@ -170,8 +170,8 @@ void RotorSolver::wake_step(double t, const Vec3& u_inf) {
   if (bound > 0.0 && m_strongest_release > 0.0 && d.max_alpha > bound * m_strongest_release) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
-                  "vortex-particle step from t = %.6g s: max |alpha| = %.3g m^3/s, %.0f times the "
-                  "strongest particle released (bound %.0f): the wake is stretched beyond what it "
+                  "vortex-particle step from t = %.6g s: max |alpha| = %.3g m^3/s, %.4g times the "
+                  "strongest particle released (bound %.4g): the wake is stretched beyond what it "
                   "resolves; enlarge the cores (wake.core_size_factor) or shorten the step",
                   t, d.max_alpha, d.max_alpha / m_strongest_release, bound);
     throw DivergenceError(buf);

@@ -167,6 +167,24 @@ TEST(CoupledRun, HoverTipFlapMatchesTheBeamsStaticSolution) {
 namespace rw::coupling {
 namespace {
 
+// A run whose wake diverges keeps what it computed: the stretching guard set to 1 (any particle
+// stronger than the strongest released) stops it within a few steps of the free wake, and the
+// summary says why, with the steps done, their timings and every row of rotor.csv.
+TEST(CoupledRun, DivergedRunKeepsItsSummaryAndOutputs) {
+  Case c = reduced_hart2(4.0);
+  c.wake.max_stretch = 1.0;
+  const fs::path out = fresh_dir("diverged");
+  const CoupledRunSummary s = run_coupled(c, Backend::cpu, out);
+  std::printf("[ info ] stopped after %d steps: %s\n", s.steps, s.divergence.c_str());
+  ASSERT_FALSE(s.divergence.empty());
+  EXPECT_NE(s.divergence.find("times the strongest particle released"), std::string::npos);
+  EXPECT_GT(s.steps, 0);
+  EXPECT_LT(s.steps, 72);
+  EXPECT_GT(s.timings.panel.particles, 0.0);
+  EXPECT_GT(s.wall_s, 0.0);
+  EXPECT_EQ(all_rows(out / "rotor.csv").size(), s.steps * columns_of(out / "rotor.csv"));
+}
+
 // The full HART II case's inputs (4 blades, 10 x 30 panels, 20 beam elements, 1 deg steps) set
 // up the coupled solver and take its first steps.
 TEST(CoupledRun, FullHart2CaseStarts) {
