@@ -27,7 +27,21 @@ void put_totals(nlohmann::json& h, double thrust, double torque, double power, c
   h["hub_moment_N_m"] = {moment[0], moment[1], moment[2]};
 }
 
+// The rotor solver's step timings (s, summed over the run) and the wall time.
+void put_step_timings(nlohmann::json& s, const panel::StepTimings& p, double wall_s) {
+  s["timings_s"] = {{"note", "summed over the run"},
+                    {"panel_geometry", p.geometry},
+                    {"influence_matrix_and_lu", p.influence},
+                    {"wake_on_blades", p.wake_on_blades},
+                    {"solve_and_loads", p.solve_loads},
+                    {"markers_and_field", p.markers},
+                    {"particles", p.particles},
+                    {"wake_wait", p.wake_wait},
+                    {"wall", wall_s}};
+}
+
 void write_rigid_summary(const panel::RigidRunSummary& r, nlohmann::json& s) {
+  put_step_timings(s, r.timings, r.wall_s);
   s["steps"] = r.steps;
   s["revolutions"] = r.revolutions;
   s["particles"] = r.particles;
@@ -70,21 +84,13 @@ void write_coupled_summary(const coupling::CoupledRunSummary& r, nlohmann::json&
     h["noise"].push_back(j);
   }
   const coupling::CoupledRunTimings& t = r.timings;
-  const panel::StepTimings& p = t.panel;
-  s["timings_s"] = {{"note",
-                     "summed over the run; particles runs beside beam on the GPU backend, "
-                     "wake_wait is the part of it the host waited for"},
-                    {"panel_geometry", p.geometry},
-                    {"influence_matrix_and_lu", p.influence},
-                    {"wake_on_blades", p.wake_on_blades},
-                    {"solve_and_loads", p.solve_loads},
-                    {"markers_and_field", p.markers},
-                    {"particles", p.particles},
-                    {"wake_wait", p.wake_wait},
-                    {"beam", t.beam},
-                    {"outputs_and_sources", t.outputs},
-                    {"noise", t.noise},
-                    {"wall", r.wall_s}};
+  put_step_timings(s, t.panel, r.wall_s);
+  s["timings_s"]["note"] =
+      "summed over the run; particles runs beside beam on the GPU backend, wake_wait is the part "
+      "of it the host waited for";
+  s["timings_s"]["beam"] = t.beam;
+  s["timings_s"]["outputs_and_sources"] = t.outputs;
+  s["timings_s"]["noise"] = t.noise;
 }
 
 // Band levels above the resolved harmonics are missing, not small: said in the log, where a user

@@ -17,6 +17,7 @@
 #include "cpu/panel/panel_system.hpp"
 #include "cpu/panel/rotor_kinematics.hpp"
 #include "cpu/panel/section_loads.hpp"
+#include "cpu/panel/step_timings.hpp"
 #include "cpu/panel/surface_panels.hpp"
 
 namespace rw::panel {
@@ -59,22 +60,6 @@ struct RotorLoads {
 RotorLoads rotor_totals(const std::vector<std::vector<SectionLoad>>& sections, const Case& c);
 // Mean of every field over a run of steps (zero loads for none).
 RotorLoads mean_loads(std::span<const RotorLoads> steps);
-
-// Wall-clock seconds spent in each part of advance(), summed over the steps (for the benchmarks'
-// share of time per kernel).
-struct StepTimings {
-  double geometry = 0.0;        // mesh, strip, particle release
-  double influence = 0.0;       // influence matrix and LU factorisation
-  double wake_on_blades = 0.0;  // particle + pending-line velocity at the collocation points
-  double solve_loads = 0.0;     // back-substitution, strip velocity, pressures, section loads
-  double markers = 0.0;         // field upload, marker convection
-  double particles = 0.0;       // particle engine step (with the panel field at every stage)
-  double wake_wait = 0.0;       // host time blocked in finish_advance() (particles not hidden)
-  double panel_field = 0.0;     // of which: the panel/strip field at the particles (all stages)
-  double total() const {
-    return geometry + influence + wake_on_blades + solve_loads + markers + particles;
-  }
-};
 
 class RotorSolver {
  public:

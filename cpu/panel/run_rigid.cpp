@@ -191,6 +191,7 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
   sum.revolutions = static_cast<double>(step) / per_rev;
   sum.particles = s.wake()->count();
   sum.factorisations = s.factorisations();
+  sum.timings = s.timings();
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }

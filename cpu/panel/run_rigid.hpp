@@ -13,6 +13,7 @@
 
 #include "common/backend.hpp"
 #include "common/case_model.hpp"
+#include "cpu/panel/step_timings.hpp"
 
 namespace rw::panel {
 
@@ -38,6 +39,7 @@ struct RigidRunSummary {
   double revolutions = 0.0;
   std::size_t particles = 0;
   int factorisations = 0;
+  StepTimings timings;  // summed over the run
   double wall_s = 0.0;
   bool periodic = false;  // stopped early by the periodicity tolerance
 };
