@@ -156,6 +156,8 @@ std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
   progress.finish();
   write_rigid_summary(r, dir.summary());
   if (c.outputs.plots) run_plot_script("plot_loads.py", dir.path());
+  // The summary and the outputs up to the failed step are kept; the run still counts as failed.
+  if (!r.divergence.empty()) throw DivergenceError(r.divergence);
   if (c.acoustics.enabled) {
     dir.log("acoustics: Farassat 1A thickness and loading noise of the last revolution");
     const auto noise =

@@ -121,7 +121,12 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
   double prev_rev_ct = std::numeric_limits<double>::quiet_NaN();
   int step = 0;
   for (; step < steps; ++step) {
-    s.advance();
+    try {
+      s.advance();
+    } catch (const DivergenceError& e) {
+      sum.divergence = e.what();
+      break;
+    }
     if (observer) observer(s);
     const RotorLoads L = s.rotor_loads();
     history.push_back(L);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "common/backend.hpp"
@@ -42,6 +43,8 @@ struct RigidRunSummary {
   StepTimings timings;  // summed over the run
   double wall_s = 0.0;
   bool periodic = false;  // stopped early by the periodicity tolerance
+  // Why a step diverged, if so: the run stops there, and the rest describes it up to that step.
+  std::string divergence;
 };
 
 // The revolution means of the rigid and the coupled summaries (same field names in both), from

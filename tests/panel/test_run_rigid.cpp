@@ -46,5 +46,25 @@ TEST(RunRigid, WritesLoadsRotorTipVortexAndParaviewFiles) {
               1e-9 * s.thrust_N);
 }
 
+// A diverging run stops at the failed step with its outputs so far: the stretching guard set to 1
+// (no particle stronger than the strongest released) trips within the first steps; the summary
+// says why, with the steps done and their timings, and rotor.csv has a row for each of them.
+TEST(RunRigid, DivergedRunStopsWithItsOutputsSoFar) {
+  Case c = testing::caradonna_tung(8.0, 3, 6, 20.0, 1.0);
+  c.wake.max_stretch = 1.0;
+  const auto dir = std::filesystem::path(RW_BINARY_DIR) / "test_output" / "panel_run_diverged";
+  std::filesystem::remove_all(dir);
+  const RigidRunSummary s = run_rigid(c, Backend::cpu, dir);
+  ASSERT_FALSE(s.divergence.empty());
+  EXPECT_NE(s.divergence.find("strongest particle released"), std::string::npos);
+  EXPECT_GT(s.steps, 0);
+  EXPECT_LT(s.steps, 18);
+  EXPECT_GT(s.timings.influence, 0.0);
+  std::ifstream f(dir / "rotor.csv");
+  int rows = -1;  // the header
+  for (std::string l; std::getline(f, l);) ++rows;
+  EXPECT_EQ(rows, s.steps);
+}
+
 }  // namespace
 }  // namespace rw::panel
