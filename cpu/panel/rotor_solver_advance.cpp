@@ -168,6 +168,7 @@ void RotorSolver::wake_step(double t, const Vec3& u_inf) {
   }
   const double bound = m_case.wake.max_stretch;
   if (bound > 0.0 && m_strongest_release > 0.0 && d.max_alpha > bound * m_strongest_release) {
+    m_timings.particles += seconds_since(clock);  // the failed step counts too
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "vortex-particle step from t = %.6g s: max |alpha| = %.3g m^3/s, %.4g times the "

@@ -60,6 +60,7 @@ TEST(RunRigid, DivergedRunStopsWithItsOutputsSoFar) {
   EXPECT_GT(s.steps, 0);
   EXPECT_LT(s.steps, 18);
   EXPECT_GT(s.timings.influence, 0.0);
+  EXPECT_GT(s.timings.particles, 0.0);  // the failed step's included
   std::ifstream f(dir / "rotor.csv");
   int rows = -1;  // the header
   for (std::string l; std::getline(f, l);) ++rows;
