@@ -42,10 +42,19 @@ double max_across(const ParticleArrays& a) {
 }
 
 // The filament turns the fluid near its axis at Omega = c_k Gamma / (2 sigma^2), c_k the line
-// integral of the kernel's smoothing function: u(d) = Omega d at d = sigma / 100 to 0.5 %
-// (the spacing of sigma / 2 sums the smooth kernel to far better; FP32 velocities ~1e-6 relative).
+// integral of the kernel's smoothing function, worked out by hand: Winckelmans-Leonard
+// 15/(8 pi) * int (1 + s^2)^(-7/2) ds = 15/(8 pi) * 16/15 = 2/pi; Gaussian
+// (2 pi)^(-3/2) * int exp(-s^2/2) ds = 1/(2 pi). The engine's velocity u(d) = Omega d at
+// d = sigma / 100 must match to 0.5 % (the spacing of sigma / 2 sums the smooth kernel to far
+// better; FP32 velocities ~1e-6 relative), and the constant the release floor uses must be these.
 TEST_P(CoreStability, FilamentTurnsItsAxisAtTheStatedRate) {
-  for (Kernel k : {Kernel::winckelmans_leonard, Kernel::gaussian}) {
+  const struct {
+    Kernel kernel;
+    double c_k;
+  } cases[] = {{Kernel::winckelmans_leonard, 2.0 / 3.141592653589793},
+               {Kernel::gaussian, 1.0 / (2.0 * 3.141592653589793)}};
+  for (const auto& [k, c_k] : cases) {
+    EXPECT_NEAR(filament_centre_vorticity(k), c_k, 1e-15);
     ParticleOptions o;
     o.kernel = k;
     auto e = make(o);
@@ -53,7 +62,7 @@ TEST_P(CoreStability, FilamentTurnsItsAxisAtTheStatedRate) {
     const double d = 0.01 * kSigma;
     std::vector<Vec3> pts{{d, 0.0, 0.0}}, u(1);
     e->induced_velocity(pts, u);
-    const double omega = filament_centre_vorticity(k) * kGamma / (2.0 * kSigma * kSigma);
+    const double omega = c_k * kGamma / (2.0 * kSigma * kSigma);
     EXPECT_NEAR(u[0].y / d, omega, 5e-3 * omega) << "kernel " << static_cast<int>(k);
     EXPECT_NEAR(u[0].x, 0.0, 1e-3 * omega * d);
   }
@@ -110,7 +119,10 @@ TEST_P(CoreStability, LimitGrowsOnlyTheCoresTheStepCannotIntegrate) {
   e->step(dt, 0.0, {});
   ParticleArrays out;
   e->download(out);
-  const double q = core_limit_coefficient(dt, o.kernel, o.integrator);
+  // zeta(0) = 15/(8 pi) (Winckelmans-Leonard), Heun's reach 0.53: sigma^3 = zeta(0) |alpha| dt
+  // / 1.06.
+  const double q = 15.0 / (8.0 * 3.141592653589793) * dt / (2.0 * 0.53);
+  EXPECT_NEAR(core_limit_coefficient(dt, o.kernel, o.integrator), q, 1e-15);
   EXPECT_NEAR(out.sigma[0], std::cbrt(q * 1e-2), 1e-5 * std::cbrt(q * 1e-2));
   EXPECT_GT(out.sigma[0], 1e-3);
   EXPECT_EQ(out.sigma[1], 0.1f);
