@@ -16,6 +16,7 @@
 #include "cpu/coupling/aeroelastic_trim.hpp"
 #include "cpu/coupling/coupled_io.hpp"
 #include "cpu/coupling/periodicity_monitor.hpp"
+#include "cpu/panel/rotor_vtk.hpp"
 
 namespace rw::coupling {
 namespace {
@@ -99,6 +100,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   std::vector<double> sig, flap0, torsion0;
   std::unique_ptr<SurfaceSourceRecorder> recorder;
   if (acoustic) recorder = std::make_unique<SurfaceSourceRecorder>(s.aero());
+  panel::RotorVtkSeries vtk(out_dir, c.outputs.vtk_every_steps);
   int step = s.steps();
   using Clock = std::chrono::steady_clock;
   const auto seconds_since = [](Clock::time_point t) {
@@ -115,6 +117,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     } catch (const DivergenceError& e) {
       advance_s += seconds_since(advance_start);
       sum.divergence = e.what();
+      sum.divergence += vtk.write_snapshot("diverged", s.aero());
       break;
     }
     advance_s += seconds_since(advance_start);
@@ -147,6 +150,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     flap0.push_back(tips[0].flap_m);
     torsion0.push_back(tips[0].torsion_rad);
     if (recorder) recorder->record(a);
+    vtk.maybe_write(step, s.aero());
     if (progress)
       progress(
           panel::RunProgress{step + 1, total, t, a.azimuth(0), L.ct, s.aero().wake()->count()});

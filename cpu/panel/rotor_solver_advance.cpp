@@ -9,6 +9,7 @@
 #include "common/particle_stability.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 #include "cpu/panel/surface_crossing.hpp"
+#include "cpu/panel/wake_diagnosis.hpp"
 
 namespace rw::panel {
 namespace {
@@ -169,12 +170,14 @@ void RotorSolver::wake_step(double t, const Vec3& u_inf) {
   const double bound = m_case.wake.max_stretch;
   if (bound > 0.0 && m_strongest_release > 0.0 && d.max_alpha > bound * m_strongest_release) {
     m_timings.particles += seconds_since(clock);  // the failed step counts too
-    char buf[320];
+    if (!push_out) m_engine->download(cloud);
+    char buf[640];
     std::snprintf(buf, sizeof buf,
                   "vortex-particle step from t = %.6g s: max |alpha| = %.3g m^3/s, %.4g times the "
                   "strongest particle released (bound %.4g): the wake is stretched beyond what it "
-                  "resolves; enlarge the cores (wake.core_size_factor) or shorten the step",
-                  t, d.max_alpha, d.max_alpha / m_strongest_release, bound);
+                  "resolves; enlarge the cores (wake.core_size_factor) or shorten the step. %s",
+                  t, d.max_alpha, d.max_alpha / m_strongest_release, bound,
+                  describe_strongest(cloud, m_surface, t + m_dt, m_kinematics.omega()).c_str());
     throw DivergenceError(buf);
   }
   const WakeModel& w = m_case.wake;

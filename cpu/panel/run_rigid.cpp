@@ -8,53 +8,10 @@
 #include "common/csv_writer.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
-#include "common/vtk_writer.hpp"
 #include "cpu/panel/rotor_solver.hpp"
+#include "cpu/panel/rotor_vtk.hpp"
 
 namespace rw::panel {
-namespace {
-
-void write_blades_vtp(const RotorSolver& s, const std::string& path) {
-  std::vector<Vec3> nodes;
-  std::vector<std::array<std::int64_t, 4>> quads;
-  std::vector<double> gamma, dp;
-  for (int b = 0; b < s.blades(); ++b) {
-    const SurfacePanels& p = s.surface(b);
-    const auto q = io::structured_quads(p.nc, p.ns, static_cast<std::int64_t>(nodes.size()));
-    quads.insert(quads.end(), q.begin(), q.end());
-    nodes.insert(nodes.end(), p.node.begin(), p.node.end());
-    const auto g = s.gamma(b);
-    gamma.insert(gamma.end(), g.begin(), g.end());
-    dp.insert(dp.end(), s.pressure_jump(b).begin(), s.pressure_jump(b).end());
-  }
-  io::PanelSurface surf;
-  surf.nodes = nodes;
-  surf.quads = quads;
-  surf.doublet_strength = gamma;
-  surf.pressure_jump = dp;
-  io::write_panels_vtp(path, surf);
-}
-
-void write_wake_vtp(RotorSolver& s, const std::string& path) {
-  particles::ParticleArrays a;
-  s.wake()->download(a);
-  std::vector<Vec3> x(a.size()), w(a.size());
-  std::vector<double> core(a.size()), age(a.size());
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    x[k] = a.position(k);
-    w[k] = a.alpha(k);
-    core[k] = a.sigma[k];
-    age[k] = s.time() - a.birth_time[k];
-  }
-  io::ParticleCloud cloud;
-  cloud.positions = x;
-  cloud.vorticity = w;
-  cloud.core_size = core;
-  cloud.point_arrays.push_back(io::VtkArray{"age_s", 1, age});
-  io::write_particles_vtp(path, cloud);
-}
-
-}  // namespace
 
 std::vector<TipVortexPoint> tip_vortex_trajectory(RotorSolver& s) {
   std::vector<TipVortexPoint> out;
@@ -109,11 +66,7 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
   io::CsvWriter rotor((out_dir / "rotor.csv").string(),
                       {"time_s", "azimuth_deg", "thrust_N", "torque_N_m", "power_W", "CT", "CQ",
                        "CP", "Fx_N", "Fy_N", "Fz_N", "Mx_N_m", "My_N_m", "Mz_N_m", "particles"});
-  std::unique_ptr<io::PvdIndex> pvd;
-  if (c.outputs.vtk_every_steps > 0) {
-    std::filesystem::create_directories(out_dir / "vtk");
-    pvd = std::make_unique<io::PvdIndex>((out_dir / "rotor.pvd").string());
-  }
+  RotorVtkSeries vtk(out_dir, c.outputs.vtk_every_steps);
 
   RigidRunSummary sum;
   std::vector<RotorLoads> history;
@@ -125,6 +78,7 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
       s.advance();
     } catch (const DivergenceError& e) {
       sum.divergence = e.what();
+      sum.divergence += vtk.write_snapshot("diverged", s);
       break;
     }
     if (observer) observer(s);
@@ -149,15 +103,7 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
     lift_history.push_back(lift);
     if (c.outputs.loads_every_steps > 0 && step % c.outputs.loads_every_steps == 0)
       loads.append_rows(rows);
-    if (pvd && step % c.outputs.vtk_every_steps == 0) {
-      char name[64];
-      std::snprintf(name, sizeof name, "vtk/blades_%06d.vtp", step);
-      write_blades_vtp(s, (out_dir / name).string());
-      pvd->add(t, (out_dir / name).string(), 0);
-      std::snprintf(name, sizeof name, "vtk/wake_%06d.vtp", step);
-      write_wake_vtp(s, (out_dir / name).string());
-      pvd->add(t, (out_dir / name).string(), 1);
-    }
+    vtk.maybe_write(step, s);
     if (progress) progress(RunProgress{step + 1, steps, t, psi, L.ct, s.wake()->count()});
     // Periodicity: relative change of the revolution-mean CT below the tolerance.
     if (c.schedule.periodicity_tolerance > 0.0 && (step + 1) % per_rev == 0) {

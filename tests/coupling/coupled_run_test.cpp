@@ -169,7 +169,8 @@ namespace {
 
 // A run whose wake diverges keeps what it computed: the stretching guard set to 1 (any particle
 // stronger than the strongest released) stops it within a few steps of the free wake, and the
-// summary says why, with the steps done, their timings and every row of rotor.csv.
+// summary says why and names the particle, with the steps done, their timings, every row of
+// rotor.csv and a ParaView snapshot of the stopped state.
 TEST(CoupledRun, DivergedRunKeepsItsSummaryAndOutputs) {
   Case c = reduced_hart2(4.0);
   c.wake.max_stretch = 1.0;
@@ -178,6 +179,10 @@ TEST(CoupledRun, DivergedRunKeepsItsSummaryAndOutputs) {
   std::printf("[ info ] stopped after %d steps: %s\n", s.steps, s.divergence.c_str());
   ASSERT_FALSE(s.divergence.empty());
   EXPECT_NE(s.divergence.find("times the strongest particle released"), std::string::npos);
+  EXPECT_NE(s.divergence.find("Strongest particle: "), std::string::npos);
+  EXPECT_EQ(s.divergence.find("snapshot of the stopped state was not written"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "vtk" / "diverged_wake.vtp"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "diverged_blades.vtp"));
   EXPECT_GT(s.steps, 0);
   EXPECT_LT(s.steps, 72);
   EXPECT_GT(s.timings.panel.particles, 0.0);

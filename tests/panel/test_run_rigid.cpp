@@ -48,7 +48,8 @@ TEST(RunRigid, WritesLoadsRotorTipVortexAndParaviewFiles) {
 
 // A diverging run stops at the failed step with its outputs so far: the stretching guard set to 1
 // (no particle stronger than the strongest released) trips within the first steps; the summary
-// says why, with the steps done and their timings, and rotor.csv has a row for each of them.
+// says why and which particle, with the steps done and their timings, rotor.csv has a row for
+// each of them and the stopped state is kept for ParaView.
 TEST(RunRigid, DivergedRunStopsWithItsOutputsSoFar) {
   Case c = testing::caradonna_tung(8.0, 3, 6, 20.0, 1.0);
   c.wake.max_stretch = 1.0;
@@ -57,6 +58,8 @@ TEST(RunRigid, DivergedRunStopsWithItsOutputsSoFar) {
   const RigidRunSummary s = run_rigid(c, Backend::cpu, dir);
   ASSERT_FALSE(s.divergence.empty());
   EXPECT_NE(s.divergence.find("strongest particle released"), std::string::npos);
+  EXPECT_NE(s.divergence.find("trailing particle of blade"), std::string::npos) << s.divergence;
+  EXPECT_TRUE(std::filesystem::exists(dir / "vtk" / "diverged_wake.vtp"));
   EXPECT_GT(s.steps, 0);
   EXPECT_LT(s.steps, 18);
   EXPECT_GT(s.timings.influence, 0.0);
