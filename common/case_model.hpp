@@ -139,6 +139,11 @@ struct WakeModel {
   // Particles that cross a blade's lifting surface during a step are put back on the side they
   // came from (cpu/panel/surface_crossing.hpp).
   bool push_out_crossings = true;
+  // Far-wake merging (cpu/particles/wake_merging.hpp): outside the sphere of one blade radius
+  // round the hub, neighbouring particles of a filament merge while the merged core stays below
+  // merge_theta times the distance from that sphere; a pass every 5 deg of rotation. The rotor
+  // feels the merged far wake to O(theta^2); 0 = never merge.
+  double merge_theta = 0.0;
   double prune_age = 0.0;              // s, 0 = never
   double prune_radius = 0.0;           // m, 0 = never (distance from the hub)
   double prune_min_strength = 0.0;     // m^3/s

@@ -45,6 +45,8 @@ void write_rigid_summary(const panel::RigidRunSummary& r, nlohmann::json& s) {
   s["steps"] = r.steps;
   s["revolutions"] = r.revolutions;
   s["particles"] = r.particles;
+  s["particles_put_back"] = r.crossings;
+  s["particles_merged"] = r.merged;
   s["factorisations"] = r.factorisations;
   s["periodic"] = r.periodic;
   auto& h = s["results"];
@@ -63,6 +65,8 @@ void write_coupled_summary(const coupling::CoupledRunSummary& r, nlohmann::json&
   s["start_step"] = r.start_step;
   s["revolutions"] = r.revolutions;
   s["particles"] = r.particles;
+  s["particles_put_back"] = r.crossings;
+  s["particles_merged"] = r.merged;
   s["periodic"] = r.periodic;
   s["periodicity_changes"] = r.periodicity_changes;
   auto& h = s["results"];

@@ -220,6 +220,8 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   sum.steps = step;
   sum.revolutions = static_cast<double>(step) / per_rev;
   sum.particles = s.aero().wake()->count();
+  sum.crossings = s.aero().crossings();
+  sum.merged = s.aero().merged();
   // The aeroelastic results stand on their own: a failure of the noise step is reported with them.
   if (acoustic && last_sources.frames.size() == static_cast<std::size_t>(per_rev)) {
     const auto noise_start = Clock::now();

@@ -111,6 +111,8 @@ class RotorSolver {
   double dt() const { return m_dt; }
   // Particles put back on their side of a blade so far (wake.push_out_crossings).
   std::size_t crossings() const { return m_crossings; }
+  // Particles removed by far-wake merging so far (wake.merge_theta).
+  std::size_t merged() const { return m_merged; }
   int steps() const { return m_steps; }
   int factorisations() const { return m_system.factorisations(); }
   int assemblies() const { return m_system.assemblies(); }
@@ -158,6 +160,7 @@ class RotorSolver {
   // Not part of the saved state: after a restart it is rebuilt from the releases that follow.
   double m_strongest_release = 0.0;
   std::size_t m_crossings = 0;  // particles put back after crossing a blade (surface_crossing.hpp)
+  std::size_t m_merged = 0;
   std::vector<std::vector<double>> m_dp;
   std::vector<std::vector<SectionLoad>> m_sections;
   StepTimings m_timings;

@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "common/error.hpp"
 #include "common/particle_stability.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 #include "cpu/panel/surface_crossing.hpp"
 #include "cpu/panel/wake_diagnosis.hpp"
+#include "cpu/particles/wake_merging.hpp"
 
 namespace rw::panel {
 namespace {
@@ -20,6 +22,13 @@ constexpr double kFieldCoreChords = 0.25;
 // half a panel, about where the lattice's sharp collocation-point field gives way to the
 // smooth field of the rings.
 constexpr double kCrossingClearanceChords = 0.5;
+// Steps between far-wake merging passes: one pass every 5 deg of rotation (a pass at most halves
+// a filament, and the far wake moves little in 5 deg), every 10 steps without rotation.
+int merge_interval(double dt, double omega) {
+  constexpr double kPassEveryRadians = 5.0 * std::numbers::pi / 180.0;
+  if (!(omega > 0.0)) return 10;
+  return std::max(1, static_cast<int>(std::lround(kPassEveryRadians / (omega * dt))));
+}
 double seconds_since(Clock::time_point& t) {
   const Clock::time_point now = Clock::now();
   const double s = std::chrono::duration<double>(now - t).count();
@@ -191,6 +200,16 @@ void RotorSolver::wake_step(double t, const Vec3& u_inf) {
     }
     pc.min_alpha_m3_s = w.prune_min_strength;
     m_engine->prune(pc, t + m_dt);
+  }
+  if (w.merge_theta > 0.0 && m_steps % merge_interval(m_dt, m_kinematics.omega()) == 0) {
+    m_engine->download(cloud);
+    const particles::MergeCounts mc = particles::merge_far_wake(
+        cloud, particles::MergeCriteria{Vec3{}, m_case.rotor.radius, w.merge_theta});
+    if (mc.after < mc.before) {
+      m_engine->clear();
+      m_engine->append(cloud.view());
+      m_merged += mc.before - mc.after;
+    }
   }
   m_timings.particles += seconds_since(clock);
 }

@@ -141,6 +141,8 @@ RigidRunSummary run_rigid(const Case& c, Backend backend, const std::filesystem:
   sum.steps = step;
   sum.revolutions = static_cast<double>(step) / per_rev;
   sum.particles = s.wake()->count();
+  sum.crossings = s.crossings();
+  sum.merged = s.merged();
   sum.factorisations = s.factorisations();
   sum.timings = s.timings();
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -39,6 +39,9 @@ struct RigidRunSummary {
   int steps = 0;
   double revolutions = 0.0;
   std::size_t particles = 0;
+  std::size_t crossings =
+      0;                   // particles put back on their side of a blade (wake.push_out_crossings)
+  std::size_t merged = 0;  // particles removed by far-wake merging (wake.merge_theta)
   int factorisations = 0;
   StepTimings timings;  // summed over the run
   double wall_s = 0.0;

@@ -130,5 +130,37 @@ TEST(RotorSolver, ReleasedCoresAreNoSmallerThanTheStepCanIntegrate) {
   EXPECT_GT(on_floor, 0);
 }
 
+// Far-wake merging keeps the rotor's loads: at mu = 0.3 the wake leaves the sphere of one radius
+// round the hub within a revolution and is coarsened behind it (theta 0.15); the thrust of the
+// third revolution stays within 1 % of the unmerged run's. The bound: the merged far wake's
+// velocity on the sphere is off by ~0.1 theta^2 = 0.2 % of its own contribution (wake_merging
+// tests), a fraction of the induced velocity, itself ~10 % of the blade's angle of attack; 1 %
+// leaves room for the particle paths drifting apart over the run.
+TEST(RotorSolver, FarWakeMergingKeepsTheThrust) {
+  Case c = testing::caradonna_tung(8.0, 3, 8, 10.0, 3.0);
+  c.operating.free_stream = 0.3 * c.operating.omega * c.rotor.radius;
+  const auto mean_ct_last_rev = [](const Case& k, std::size_t& particles, std::size_t& merged) {
+    RotorSolver s(k, Backend::cpu);
+    double ct = 0.0;
+    for (int n = 0; n < 108; ++n) {
+      s.advance();
+      if (n >= 72) ct += s.rotor_loads().ct / 36.0;
+    }
+    particles = s.wake()->count();
+    merged = s.merged();
+    return ct;
+  };
+  std::size_t n0 = 0, n1 = 0, m0 = 0, m1 = 0;
+  const double ct0 = mean_ct_last_rev(c, n0, m0);
+  c.wake.merge_theta = 0.15;
+  const double ct1 = mean_ct_last_rev(c, n1, m1);
+  std::printf("[ info ] CT %.6f unmerged (%zu particles), %.6f merged (%zu, %zu merged away)\n",
+              ct0, n0, ct1, n1, m1);
+  EXPECT_EQ(m0, 0u);
+  EXPECT_GT(m1, n0 / 10);
+  EXPECT_EQ(n1 + m1, n0);  // nothing else differs in the count: merging removes, never adds
+  EXPECT_NEAR(ct1, ct0, 0.01 * ct0);
+}
+
 }  // namespace
 }  // namespace rw::panel
