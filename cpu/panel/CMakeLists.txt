@@ -1,7 +1,7 @@
 # Unsteady panel method with vortex-particle wake (issue 4).
 add_library(rw_panel STATIC
   camber_line.cpp spacing.cpp blade_geometry.cpp rotor_kinematics.cpp surface_panels.cpp
-  surface_crossing.cpp wake_diagnosis.cpp rotor_vtk.cpp
+  surface_crossing.cpp wake_diagnosis.cpp rotor_vtk.cpp shared_edges.cpp
   panel_kernels_cpu.cpp panel_system.cpp near_wake.cpp section_loads.cpp rotor_solver.cpp
   near_wake_release.cpp rotor_solver_advance.cpp rotor_solver_backend.cpp c81_polars.cpp
   run_rigid.cpp)

@@ -55,6 +55,14 @@ class SegmentSet {
   std::vector<double> m_ax, m_ay, m_az, m_bx, m_by, m_bz, m_gamma, m_core;
 };
 
+// The same field with fewer segments: segments joining the same two points with the same core
+// are one segment carrying their net circulation (reversed ones count negative), and those whose
+// circulations cancel exactly are dropped. Neighbouring rings of a lattice share every inner
+// edge, so a blade's rings, its strip and the pending lines shrink to about half their segments;
+// the field is the same up to round-off, since it is linear in the circulations. Order: first
+// occurrence of each edge.
+SegmentSet merge_shared_edges(const SegmentSet& in);
+
 class PanelKernels {
  public:
   virtual ~PanelKernels() = default;

@@ -106,7 +106,8 @@ void RotorSolver::start_advance() {
   // smaller core the root-vortex particles that drift back through the disc blow up within two
   // revolutions at 12 deg collective). Rings, strips and pending lines of a strip share that core,
   // so that the segments which cancel in the sharp lattice (shared ring edges, trailing edge, strip
-  // far edge against pending line) cancel in the field too. The blade solution itself uses sharp
+  // far edge against pending line) cancel in the field too; each such pair becomes one net segment
+  // (merge_shared_edges), half the segments to sum per particle. The blade solution itself uses sharp
   // segments (influence matrix, collocation points); only the particle convection sees the smoothed
   // field.
   SegmentSet field;
@@ -129,6 +130,7 @@ void RotorSolver::start_advance() {
   for (int j = 0; j < m_geometry.spanwise_panels(); ++j)
     strip_core[j] = kFieldCoreChords * m_geometry.strip_chord(j);
   m_near.add_pending(field, &strip_core);
+  field = merge_shared_edges(field);
   m_kernels->set_field_segments(field);
 
   // Markers: the strip ends, convected with the local velocity over the step (forward Euler).
