@@ -48,6 +48,7 @@ void write_rigid_summary(const panel::RigidRunSummary& r, nlohmann::json& s) {
   s["particles_put_back"] = r.crossings;
   s["particles_merged"] = r.merged;
   s["factorisations"] = r.factorisations;
+  s["refinements"] = r.refinements;
   s["periodic"] = r.periodic;
   auto& h = s["results"];
   h["note"] = "means over the last revolution; rigid blades";
@@ -67,6 +68,8 @@ void write_coupled_summary(const coupling::CoupledRunSummary& r, nlohmann::json&
   s["particles"] = r.particles;
   s["particles_put_back"] = r.crossings;
   s["particles_merged"] = r.merged;
+  s["factorisations"] = r.factorisations;
+  s["refinements"] = r.refinements;
   s["periodic"] = r.periodic;
   s["periodicity_changes"] = r.periodicity_changes;
   auto& h = s["results"];

@@ -43,6 +43,7 @@ struct RigidRunSummary {
       0;                   // particles put back on their side of a blade (wake.push_out_crossings)
   std::size_t merged = 0;  // particles removed by far-wake merging (wake.merge_theta)
   int factorisations = 0;
+  long refinements = 0;  // iterative-refinement corrections on earlier factorisations
   StepTimings timings;  // summed over the run
   double wall_s = 0.0;
   bool periodic = false;  // stopped early by the periodicity tolerance
