@@ -144,6 +144,10 @@ struct WakeModel {
   // merge_theta times the distance from that sphere; a pass every 5 deg of rotation. The rotor
   // feels the merged far wake to O(theta^2); 0 = never merge.
   double merge_theta = 0.0;
+  // Pedrizzetti relaxation of the strengths towards their field's vorticity after every step
+  // (cpu/particles/vorticity_relaxation.hpp), factor in [0, 1]; 0 = off. One velocity-gradient
+  // pass of the particles per step.
+  double relaxation = 0.0;
   double prune_age = 0.0;              // s, 0 = never
   double prune_radius = 0.0;           // m, 0 = never (distance from the hub)
   double prune_min_strength = 0.0;     // m^3/s

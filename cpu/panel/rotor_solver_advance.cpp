@@ -11,6 +11,7 @@
 #include "cpu/panel/rotor_solver.hpp"
 #include "cpu/panel/surface_crossing.hpp"
 #include "cpu/panel/wake_diagnosis.hpp"
+#include "cpu/particles/vorticity_relaxation.hpp"
 #include "cpu/particles/wake_merging.hpp"
 
 namespace rw::panel {
@@ -107,9 +108,9 @@ void RotorSolver::start_advance() {
   // revolutions at 12 deg collective). Rings, strips and pending lines of a strip share that core,
   // so that the segments which cancel in the sharp lattice (shared ring edges, trailing edge, strip
   // far edge against pending line) cancel in the field too; each such pair becomes one net segment
-  // (merge_shared_edges), half the segments to sum per particle. The blade solution itself uses sharp
-  // segments (influence matrix, collocation points); only the particle convection sees the smoothed
-  // field.
+  // (merge_shared_edges), half the segments to sum per particle. The blade solution itself uses
+  // sharp segments (influence matrix, collocation points); only the particle convection sees the
+  // smoothed field.
   SegmentSet field;
   off = 0;
   for (int b = 0; b < blades(); ++b) {
@@ -168,6 +169,9 @@ void RotorSolver::wake_step(double t, const Vec3& u_inf) {
     for (std::size_t k = 0; k < cloud.size(); ++k) before[k] = cloud.position(k);
   }
   const particles::ParticleDiagnostics d = m_engine->step(m_dt, t, u_inf);
+  // Relaxation turns strengths without changing their size: d.max_alpha still holds.
+  if (m_case.wake.relaxation > 0.0)
+    particles::relax_to_vorticity(*m_engine, m_case.wake.relaxation);
   if (push_out) {
     m_engine->download(cloud);
     const CrossingCounts c =

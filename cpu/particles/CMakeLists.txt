@@ -1,7 +1,8 @@
 # Vortex-particle engine: the OpenMP backend, the backend registry, and the FP64 reference sums the
 # tests compare every backend against. The CUDA engine comes from gpu/particles when it is built.
 add_library(rw_particles STATIC particle_types.cpp cpu_particle_engine.cpp pair_interactions.cpp
-                                cpu_particle_diagnostics.cpp linear_field.cpp wake_merging.cpp)
+                                cpu_particle_diagnostics.cpp linear_field.cpp wake_merging.cpp
+                                vorticity_relaxation.cpp)
 target_link_libraries(rw_particles PUBLIC rw_common rw_backend OpenMP::OpenMP_CXX
                       PRIVATE rw_warnings)
 # a*b+c fused into FMA in the pair loops (ISO C++ mode would otherwise forbid contraction) and sqrt

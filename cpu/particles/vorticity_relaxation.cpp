@@ -1,0 +1,48 @@
+#include "cpu/particles/vorticity_relaxation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "common/error.hpp"
+
+namespace rw::particles {
+
+RelaxationCounts relax_to_vorticity(ParticleEngine& engine, double factor) {
+  if (!(factor >= 0.0 && factor <= 1.0))
+    throw InputError("vorticity relaxation: the factor must lie in [0, 1]");
+  RelaxationCounts out;
+  if (factor == 0.0 || engine.count() == 0) return out;
+  ParticleArrays cloud;
+  engine.download(cloud);
+  const std::size_t n = cloud.size();
+  std::vector<Vec3> x(n), u(n);
+  std::vector<double> g(9 * n);
+  for (std::size_t k = 0; k < n; ++k) x[k] = cloud.position(k);
+  engine.induced_velocity(x, u, g);
+  std::vector<Vec3> omega(n);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* d = &g[9 * k];  // d[3 i + j] = du_i / dx_j
+    omega[k] = Vec3{d[7] - d[5], d[2] - d[6], d[3] - d[1]};
+    largest = std::max(largest, norm(omega[k]));
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double w = norm(omega[k]);
+    const Vec3 a = cloud.alpha(k);
+    const double m = norm(a);
+    if (!(w > 1e-12 * largest) || m == 0.0) continue;
+    const Vec3 e = omega[k] / w;
+    out.max_turn_rad = std::max(out.max_turn_rad, std::acos(std::clamp(dot(a, e) / m, -1.0, 1.0)));
+    const Vec3 r = a * (1.0 - factor) + e * (factor * m);
+    cloud.alpha_x[k] = static_cast<float>(r.x);
+    cloud.alpha_y[k] = static_cast<float>(r.y);
+    cloud.alpha_z[k] = static_cast<float>(r.z);
+    ++out.relaxed;
+  }
+  engine.clear();
+  engine.append(cloud.view());
+  return out;
+}
+
+}  // namespace rw::particles
