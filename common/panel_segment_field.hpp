@@ -26,12 +26,16 @@ struct SegmentArrays {
   int count;
 };
 
+// The core of a segment-target pair: the larger of the two (see above).
+RW_HD double pair_core(double segment_core, double target_core) {
+  return segment_core > target_core ? segment_core : target_core;
+}
+
 RW_HD Vec3 segments_velocity_at(const SegmentArrays& s, const Vec3& p, double target_core) {
   Vec3 u{};
   for (int k = 0; k < s.count; ++k) {
     const Vec3 a{s.ax[k], s.ay[k], s.az[k]}, b{s.bx[k], s.by[k], s.bz[k]};
-    const double c = s.core[k] > target_core ? s.core[k] : target_core;
-    u += segment_velocity_core(p, a, b, c) * s.gamma[k];
+    u += segment_velocity_core(p, a, b, pair_core(s.core[k], target_core)) * s.gamma[k];
   }
   return u;
 }
@@ -43,8 +47,8 @@ RW_HD Vec3 segments_velocity_gradient_at(const SegmentArrays& s, const Vec3& p, 
   Vec3 u{};
   for (int k = 0; k < s.count; ++k) {
     const Vec3 a{s.ax[k], s.ay[k], s.az[k]}, b{s.bx[k], s.by[k], s.bz[k]};
-    const double c = s.core[k] > target_core ? s.core[k] : target_core;
-    u += segment_velocity_gradient_core(p, a, b, c, s.gamma[k], grad);
+    u += segment_velocity_gradient_core(p, a, b, pair_core(s.core[k], target_core), s.gamma[k],
+                                        grad);
   }
   return u;
 }

@@ -10,3 +10,8 @@ add_executable(validate_caradonna_tung ${CMAKE_CURRENT_LIST_DIR}/panel/validate_
 target_link_libraries(validate_caradonna_tung PRIVATE rw_panel rw_warnings)
 target_include_directories(validate_caradonna_tung PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(validate_caradonna_tung PRIVATE RW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Throughput of the blade lattice's field at the particles (OpenMP), in segment-particle pairs/s.
+add_executable(bench_segment_field ${CMAKE_CURRENT_LIST_DIR}/panel/bench_segment_field.cpp)
+target_link_libraries(bench_segment_field PRIVATE rw_panel benchmark::benchmark rw_warnings)
+target_include_directories(bench_segment_field PRIVATE ${CMAKE_SOURCE_DIR})

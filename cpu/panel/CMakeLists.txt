@@ -6,6 +6,13 @@ add_library(rw_panel STATIC
   near_wake_release.cpp rotor_solver_advance.cpp rotor_solver_backend.cpp c81_polars.cpp
   run_rigid.cpp)
 target_link_libraries(rw_panel PUBLIC rw_common rw_backend rw_particles PRIVATE rw_warnings)
+# The segment-field sums: a*b+c fused into FMA (ISO C++ mode would otherwise forbid contraction),
+# sqrt without errno, and no FP traps assumed (without it GCC sinks the divisions of the pair
+# forms behind their zero-contribution selects and, lacking AVX-512 masks, will not if-convert
+# them, so the AVX2 and SSE2 clones stay scalar). None changes a value; no reassociation, no
+# -ffast-math.
+set_source_files_properties(panel_kernels_cpu.cpp PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=fast;-fno-math-errno;-fno-trapping-math")
 if(RW_HAVE_CUDA)
   target_link_libraries(rw_panel PUBLIC rw_panel_cuda)
 else()
