@@ -169,7 +169,7 @@ void RotorSolver::wake_step(double t, const Vec3& u_inf) {
     for (std::size_t k = 0; k < cloud.size(); ++k) before[k] = cloud.position(k);
   }
   const particles::ParticleDiagnostics d = m_engine->step(m_dt, t, u_inf);
-  // Relaxation turns strengths without changing their size: d.max_alpha still holds.
+  // Relaxation never lengthens a strength: d.max_alpha still bounds them.
   if (m_case.wake.relaxation > 0.0)
     particles::relax_to_vorticity(*m_engine, m_case.wake.relaxation);
   if (push_out) {

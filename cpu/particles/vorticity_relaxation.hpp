@@ -1,8 +1,10 @@
 #pragma once
 // Pedrizzetti's relaxation of the particle strengths towards the vorticity of their own field
-// (Pedrizzetti 1992; Winckelmans 1995; Alvarez & Ning 2022, FLOWVPM): each strength keeps its
-// magnitude and turns part of the way to the direction of omega = curl u at the particle,
-//   alpha <- (1 - f) alpha + f |alpha| omega / |omega|.
+// (Pedrizzetti 1992; Winckelmans 1995; Alvarez & Ning 2022, FLOWVPM): each strength turns part of
+// the way to the direction of omega = curl u at the particle,
+//   alpha <- (1 - f) alpha + f |alpha| omega / |omega|,
+// which never lengthens it (f = 1 keeps |alpha|; 0 < f < 1 shortens it by at most the factor
+// cos(turn / 2), second order in the turn).
 // Why: a particle set's strengths need not be the vorticity their velocity field has; the
 // difference (the field's divergence) is not convected consistently and, under the transposed
 // stretching term, grows until single particles are stretched far beyond any physical filament

@@ -1,11 +1,15 @@
 // The smallest core a particle step can integrate (common/particle_stability.hpp): its two premises
-// checked on a straight filament of particles, the release floor's formula checked against them.
+// checked on a straight filament of particles, the release floor's formula checked against them;
+// and the relaxation of strengths towards their field's vorticity on the same filament.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
+#include "common/error.hpp"
 #include "common/particle_stability.hpp"
+#include "cpu/particles/vorticity_relaxation.hpp"
 #include "tests/particles/engine_fixture.hpp"
 
 namespace rw::particles::test {
@@ -128,6 +132,46 @@ TEST_P(CoreStability, LimitGrowsOnlyTheCoresTheStepCannotIntegrate) {
   EXPECT_EQ(out.sigma[1], 0.1f);
   EXPECT_NEAR(out.alpha_z[0], 1e-2, 1e-8);
   EXPECT_NEAR(out.alpha_z[1], 1e-6, 1e-12);
+}
+
+// Pedrizzetti relaxation on the alternately tilted filament. The alternating across-axis parts are
+// a mode of wavelength 2 h = sigma, which the cores smooth: the field's vorticity keeps a fraction
+// r < 0.15 of it (measured 0.096 for W&L). Full relaxation (f = 1) leaves that fraction, a second
+// one r^2 (the mode is damped geometrically, to 10 % of r), and relaxation is linear in f: f = 0.5
+// leaves (1 - f) + f r (to 1e-3; FP32). The largest turn is the tilt less the part the field
+// keeps, (1 - r) tilt. No |alpha| grows; an untilted filament is left alone (its strengths are its
+// vorticity, to round-off).
+TEST_P(CoreStability, RelaxationTurnsStrengthsOntoTheirFieldsVorticity) {
+  const double tilt = 0.2;
+  const ParticleArrays a = filament(tilt);
+  const auto relaxed = [&](double f, int times) {
+    auto e = make();
+    e->append(a.view());
+    for (int k = 0; k < times; ++k) {
+      const RelaxationCounts c = relax_to_vorticity(*e, f);
+      EXPECT_EQ(c.relaxed, a.size());
+      if (k == 0) EXPECT_NEAR(c.max_turn_rad, tilt * (1.0 - 0.1), 0.06 * tilt);
+    }
+    ParticleArrays out;
+    e->download(out);
+    // Full relaxation keeps |alpha|; a partial one shortens it to at least cos(tilt / 2) of it.
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const double m0 = norm(a.alpha(k)), m = norm(out.alpha(k));
+      EXPECT_LE(m, m0 * (1.0 + 1e-6)) << k;
+      EXPECT_GE(m, m0 * (f == 1.0 ? 1.0 - 1e-6 : std::cos(0.5 * tilt) - 1e-6)) << k;
+    }
+    return max_across(out) / max_across(a);
+  };
+  const double r = relaxed(1.0, 1), r2 = relaxed(1.0, 2), half = relaxed(0.5, 1);
+  std::printf("[ info ] across-axis strength left: %.4g (f = 1), %.4g (twice), %.4g (f = 0.5)\n", r,
+              r2, half);
+  EXPECT_LT(r, 0.15);
+  EXPECT_NEAR(r2, r * r, 0.1 * r * r);
+  EXPECT_NEAR(half, 0.5 + 0.5 * r, 1e-3);
+  auto e = make();
+  e->append(filament(0.0).view());
+  EXPECT_LT(relax_to_vorticity(*e, 1.0).max_turn_rad, 1e-3);
+  EXPECT_THROW(relax_to_vorticity(*e, 1.5), InputError);
 }
 
 }  // namespace
