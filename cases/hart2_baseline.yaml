@@ -65,6 +65,16 @@ wake:
   # are 4 to 80 mm wide, and the default split (up to 6) would make 527 particles per step instead
   # of 244, all within the cores the step can integrate (2.4 cm) anyway.
   max_shed_particles_per_edge: 1
+  # Strengths relaxed towards their field's vorticity every step (Pedrizzetti; FLOWVPM's factor
+  # for rotors): it damps the unresolved part of the particle field that the stretching term would
+  # grow (Caradonna-Tung hover, 8 x 20 panels, 10 deg steps: the blow-up moved from 4.1 to 6.0
+  # revolutions, and none in 8 with the wake older than 4 revolutions dropped).
+  relaxation: 0.3
+  # The far wake behind the disc merged to O(0.15^2) accuracy at the rotor: fewer particles
+  # in the O(N^2) sum over the 5 free-wake revolutions. Neither is in the reduced case: on two
+  # CPU cores the relaxation's gradient pass costs more than the step, and at 5 deg steps the
+  # cores are too large for any merge.
+  merge_theta: 0.15
 schedule:
   revolutions: 18
   load_ramp_revolutions: 3

@@ -51,13 +51,11 @@ wake:
   # The wake leaves the disc at about V: 1.4 m per revolution; 3 m from the hub keeps the
   # part that passes under the disc and the near wake behind it.
   prune_radius: 3.0
-  # Work-around, not physics: with the default cores (factor 1) the particle stretching diverges
-  # at psi ~ 200 deg of the first revolution, with cores of 2.5 panel sizes at psi ~ 80 deg of the
-  # second ("max |alpha| grew ... in one step"); large cores without stretching ran through.
-  # The in-plane thickness signal does not depend on the wake; the loading part does. Remove
-  # both lines once the particle engine is stable at 4 deg steps here.
+  # Cores of 2.5 panel sizes, with stretching: with the release floor, the per-step core limit and
+  # the push-out of particles crossing a blade, the six revolutions run with the transposed
+  # scheme (CT 0.003536, steady to 1e-4 over the last three); before them the case had to run
+  # without stretching. Factor 1 is not checked since.
   core_size_factor: 2.5
-  stretching: none
 schedule:
   revolutions: 6
   load_ramp_revolutions: 0

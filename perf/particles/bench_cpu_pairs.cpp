@@ -3,6 +3,7 @@
 // the CPU FP32 FMA peak measured in this process (peaks.hpp). Wall-clock time (all threads).
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <chrono>
 #include <random>
 
@@ -23,7 +24,13 @@ void cpu_pairs(benchmark::State& state, cpu::PairMode mode, int flops) {
                             a.alpha_y.data(), a.alpha_z.data(), a.sigma.data(), n};
   const cpu::TargetArrays t{a.x.data(),       a.y.data(),       a.z.data(), a.alpha_x.data(),
                             a.alpha_y.data(), a.alpha_z.data(), n};
-  const cpu::PairOutputs o{u.data(), v.data(), w.data(), dx.data(), dy.data(), dz.data()};
+  cpu::PairOutputs o{u.data(), v.data(), w.data(), dx.data(), dy.data(), dz.data()};
+  std::array<std::vector<float>, 9> g;
+  if (mode == cpu::PairMode::gradient)
+    for (int k = 0; k < 9; ++k) {
+      g[k].assign(n, 0.0f);
+      o.grad[k] = g[k].data();
+    }
   cpu::pair_interactions(Kernel::winckelmans_leonard, mode, s, t, o);  // warm-up
   double seconds = 0.0;
   for (auto _ : state) {
@@ -48,6 +55,11 @@ void BM_CpuPairsTransposed(benchmark::State& s) {
 void BM_CpuPairsVelocity(benchmark::State& s) {
   cpu_pairs(s, cpu::PairMode::velocity, kFlopsVelocity);
 }
+// Velocity and its full gradient at the particles (what the vorticity relaxation sums).
+void BM_CpuPairsGradient(benchmark::State& s) {
+  cpu_pairs(s, cpu::PairMode::gradient, kFlopsVelocityGradient);
+}
+BENCHMARK(BM_CpuPairsGradient)->Arg(1 << 14)->UseManualTime();
 BENCHMARK(BM_CpuPairsTransposed)->RangeMultiplier(2)->Range(1 << 10, 1 << 15)->UseManualTime();
 BENCHMARK(BM_CpuPairsVelocity)->RangeMultiplier(2)->Range(1 << 12, 1 << 15)->UseManualTime();
 

@@ -32,6 +32,9 @@ inline Case reduced_hart2(double revolutions) {
   c.acoustics.observers[0].count_u = 3;
   c.acoustics.observers[0].count_v = 2;
   c.outputs.plots = false;
+  // Like cases/hart2_reduced.yaml: the GPU-sized wake options of the baseline stay off on the CPU.
+  c.wake.relaxation = 0.0;
+  c.wake.merge_theta = 0.0;
   return c;
 }
 
