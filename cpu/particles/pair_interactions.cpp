@@ -18,17 +18,18 @@ namespace rw::particles::cpu {
 namespace {
 
 // Sums over all sources for one target (alpha_t unused in velocity and gradient modes).
-// out: U[3], then A[3] and G[3] (stretching) or A[3] and M[9] (gradient).
+// out: U[3], then A[3] and G[3] (stretching) or A[3], G unused, and M[9] (gradient).
 // One clone per instruction set; the loader's resolver picks one (GCC function multiversioning).
 // The attribute sits on the function holding the simd loop itself: a loop inlined into a clone
 // from a function without it is not vectorised for the clone's instruction set.
 #define RW_PARTICLE_CLONES \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 
-template <Kernel K, PairMode M>
-RW_PARTICLE_CLONES void target_sums(const SourceArrays& s, float tx, float ty, float tz, float atx,
-                                    float aty, float atz, float* out) {
-  float Ux = 0, Uy = 0, Uz = 0, Ax = 0, Ay = 0, Az = 0, Gx = 0, Gy = 0, Gz = 0;
+// The nine gradient moments M_ij = sum fp (r x alpha)_i r_j of one target, out[9]. A loop of its
+// own: with them in the velocity loop (15 reductions) GCC leaves the loop scalar, 20 times slower.
+template <Kernel K>
+RW_PARTICLE_CLONES void gradient_moments(const SourceArrays& s, float tx, float ty, float tz,
+                                         float* out) {
   float M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0, M6 = 0, M7 = 0, M8 = 0;
   const float* __restrict sx = s.x;
   const float* __restrict sy = s.y;
@@ -38,8 +39,46 @@ RW_PARTICLE_CLONES void target_sums(const SourceArrays& s, float tx, float ty, f
   const float* __restrict saz = s.alpha_z;
   const float* __restrict ssg = s.sigma;
   const std::size_t n = s.count;
-#pragma omp simd reduction(+ : Ux, Uy, Uz, Ax, Ay, Az, Gx, Gy, Gz, M0, M1, M2, M3, M4, M5, M6, \
-                               M7, M8)
+#pragma omp simd reduction(+ : M0, M1, M2, M3, M4, M5, M6, M7, M8)
+  for (std::size_t q = 0; q < n; ++q) {
+    const Vec3f r{tx - sx[q], ty - sy[q], tz - sz[q]};
+    const Vec3f a{sax[q], say[q], saz[q]};
+    const float r2 = dot(r, r);
+    float f, fp;
+    if constexpr (K == Kernel::winckelmans_leonard) {
+      wl_factors(r2, ssg[q] * ssg[q], f, fp);
+    } else {
+      gaussian_factors(r2, ssg[q], f, fp);
+    }
+    const Vec3f c = cross(r, a);
+    const Vec3f qv{fp * r.x, fp * r.y, fp * r.z};
+    M0 += c.x * qv.x;
+    M1 += c.x * qv.y;
+    M2 += c.x * qv.z;
+    M3 += c.y * qv.x;
+    M4 += c.y * qv.y;
+    M5 += c.y * qv.z;
+    M6 += c.z * qv.x;
+    M7 += c.z * qv.y;
+    M8 += c.z * qv.z;
+  }
+  const float m[9] = {M0, M1, M2, M3, M4, M5, M6, M7, M8};
+  for (int k = 0; k < 9; ++k) out[k] = m[k];
+}
+
+template <Kernel K, PairMode M>
+RW_PARTICLE_CLONES void target_sums(const SourceArrays& s, float tx, float ty, float tz, float atx,
+                                    float aty, float atz, float* out) {
+  float Ux = 0, Uy = 0, Uz = 0, Ax = 0, Ay = 0, Az = 0, Gx = 0, Gy = 0, Gz = 0;
+  const float* __restrict sx = s.x;
+  const float* __restrict sy = s.y;
+  const float* __restrict sz = s.z;
+  const float* __restrict sax = s.alpha_x;
+  const float* __restrict say = s.alpha_y;
+  const float* __restrict saz = s.alpha_z;
+  const float* __restrict ssg = s.sigma;
+  const std::size_t n = s.count;
+#pragma omp simd reduction(+ : Ux, Uy, Uz, Ax, Ay, Az, Gx, Gy, Gz)
   for (std::size_t q = 0; q < n; ++q) {
     const Vec3f r{tx - sx[q], ty - sy[q], tz - sz[q]};
     const Vec3f a{sax[q], say[q], saz[q]};
@@ -69,17 +108,6 @@ RW_PARTICLE_CLONES void target_sums(const SourceArrays& s, float tx, float ty, f
       Gx += h * c.x;
       Gy += h * c.y;
       Gz += h * c.z;
-    } else if constexpr (M == PairMode::gradient) {
-      const Vec3f qv = fp * r;
-      M0 += c.x * qv.x;
-      M1 += c.x * qv.y;
-      M2 += c.x * qv.z;
-      M3 += c.y * qv.x;
-      M4 += c.y * qv.y;
-      M5 += c.y * qv.z;
-      M6 += c.z * qv.x;
-      M7 += c.z * qv.y;
-      M8 += c.z * qv.z;
     }
   }
   out[0] = Ux;
@@ -91,15 +119,7 @@ RW_PARTICLE_CLONES void target_sums(const SourceArrays& s, float tx, float ty, f
   out[6] = Gx;
   out[7] = Gy;
   out[8] = Gz;
-  out[9] = M0;
-  out[10] = M1;
-  out[11] = M2;
-  out[12] = M3;
-  out[13] = M4;
-  out[14] = M5;
-  out[15] = M6;
-  out[16] = M7;
-  out[17] = M8;
+  if constexpr (M == PairMode::gradient) gradient_moments<K>(s, tx, ty, tz, out + 9);
   (void)atx;
   (void)aty;
   (void)atz;
