@@ -156,6 +156,9 @@ struct WakeModel {
 struct Schedule {
   double revolutions = 1.0;
   double load_ramp_revolutions = 3.0;
+  // Blade pitch (collective, cyclic, higher harmonics) ramped smoothly from zero over this many
+  // revolutions (rotor_kinematics.hpp); 0 = impulsive start at the full pitch.
+  double pitch_ramp_revolutions = 0.0;
   double wake_start_revolution = 0.0;  // free wake from this revolution on
   double periodicity_tolerance = 0.0;  // relative change per revolution, 0 = run all revolutions
   int checkpoint_every_revolutions = 0;  // 0 = no checkpoints

@@ -282,6 +282,7 @@ Schedule read_schedule(MapReader& root) {
   Schedule s;
   s.revolutions = r.number("revolutions", unit::rev, in_range(0.01, 1000.0), 1.0);
   s.load_ramp_revolutions = r.number("load_ramp_revolutions", unit::rev, non_negative(), 3.0);
+  s.pitch_ramp_revolutions = r.number("pitch_ramp_revolutions", unit::rev, non_negative(), 0.0);
   s.wake_start_revolution = r.number("wake_start_revolution", unit::rev, non_negative(), 0.0);
   s.periodicity_tolerance = r.number("periodicity_tolerance", unit::none, non_negative(), 0.0);
   s.checkpoint_every_revolutions = r.integer("checkpoint_every_revolutions", 0, 100000, 0);

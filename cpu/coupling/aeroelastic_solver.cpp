@@ -40,8 +40,8 @@ AeroelasticSolver::AeroelasticSolver(const Case& c, Backend backend)
 double AeroelasticSolver::panel_pitch(int blade, double t, double* rate) const {
   const panel::RotorKinematics& kin = m_aero->kinematics();
   const double psi = kin.azimuth(blade, t);
-  if (rate) *rate = kin.pitch_rate(psi);
-  return kin.pitch(psi);
+  if (rate) *rate = kin.pitch_rate(psi, t);
+  return kin.pitch(psi, t);
 }
 
 void AeroelasticSolver::set_beam_pitch(int blade, double t) {

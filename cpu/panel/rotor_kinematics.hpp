@@ -19,10 +19,13 @@ class RotorKinematics {
   double omega() const { return m_omega; }  // rad/s, magnitude
   // Azimuth of blade k at time t (rad, measured in the direction of rotation from the tail).
   double azimuth(int blade, double t) const;
-  // Blade pitch at the bearing, theta(psi) = theta_0 + theta_1c cos psi + theta_1s sin psi
-  // + sum_n (theta_nc cos n psi + theta_ns sin n psi), and its time rate (rad/s).
-  double pitch(double psi) const;
-  double pitch_rate(double psi) const;
+  // Blade pitch at the bearing at azimuth psi and time t, s(t) theta(psi) with theta(psi) =
+  // theta_0 + theta_1c cos psi + theta_1s sin psi + sum_n (theta_nc cos n psi + theta_ns sin n psi)
+  // and s the start ramp (schedule.pitch_ramp_revolutions: 3 tau^2 - 2 tau^3 over the ramp, then
+  // 1), and its time rate (rad/s). The ramp spreads the starting vortex of an impulsive start over
+  // the ramp's wake: the bound circulation grows smoothly instead of jumping in the first step.
+  double pitch(double psi, double t) const;
+  double pitch_rate(double psi, double t) const;
   Vec3 free_stream() const { return m_free_stream; }  // m/s, hub frame
   // Blade frame B at azimuth psi -> hub frame (rotation about z by sense * psi).
   Vec3 to_hub(const Vec3& b, double psi) const;
@@ -32,6 +35,9 @@ class RotorKinematics {
  private:
   int m_sense = 1;
   double m_omega = 0.0, m_psi0 = 0.0;
+  double m_ramp_s = 0.0;  // pitch ramp duration, s (0: none)
+  double ramp(double t, double* rate) const;
+  double unramped_pitch(double psi) const;
   int m_blades = 1;
   PitchControl m_pitch;
   Vec3 m_free_stream;

@@ -119,7 +119,7 @@ void RotorSolver::place_surfaces(double t) {
   std::vector<Vec3> xb, vb;
   for (int b = 0; b < blades(); ++b) {
     const double psi = m_kinematics.azimuth(b, t);
-    m_geometry.build(m_kinematics.pitch(psi), m_kinematics.pitch_rate(psi), m_deflections[b], xb,
+    m_geometry.build(m_kinematics.pitch(psi, t), m_kinematics.pitch_rate(psi, t), m_deflections[b], xb,
                      vb);
     std::vector<Vec3> xh(xb.size()), vh(xb.size());
     for (std::size_t k = 0; k < xb.size(); ++k) {

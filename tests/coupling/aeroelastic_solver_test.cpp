@@ -75,7 +75,9 @@ TEST(AeroelasticSolver, TrimUpdateKeepsThePanelState) {
   up.advance();
   EXPECT_DOUBLE_EQ(up.controls().collective, u.collective);
   const double psi = up.aero().azimuth(0);
-  EXPECT_NEAR(up.aero().kinematics().pitch(psi) - ref.aero().kinematics().pitch(psi), to_rad(1.0),
+  const double t = up.aero().load_time();
+  EXPECT_NEAR(up.aero().kinematics().pitch(psi, t) - ref.aero().kinematics().pitch(psi, t),
+              to_rad(1.0),
               1e-15);
   // 1 deg more collective: blade element theory gives dT/T ~ dtheta / (theta - phi)_0.75, about
   // 1/5 at an effective angle of 5 deg (measured: 18 %); at least 5 % more shows the new pitch

@@ -65,14 +65,38 @@ TEST(RotorKinematics, PitchHarmonicsAndRate) {
   c.operating.pitch = PitchControl{0.1, 0.02, -0.03, {PitchHarmonic{3, 0.004, 0.005}}};
   const RotorKinematics k(c, 0.0);
   const double psi = 0.7;
-  EXPECT_NEAR(k.pitch(psi),
+  const double t = 0.0;  // no ramp in this case: the time does not matter
+  EXPECT_NEAR(k.pitch(psi, t),
               0.1 + 0.02 * std::cos(psi) - 0.03 * std::sin(psi) + 0.004 * std::cos(3 * psi) +
                   0.005 * std::sin(3 * psi),
               1e-15);
   // Rate by central differences in time (psi = Omega t): step 1e-6 rad, error ~1e-10.
   const double h = 1e-6;
-  EXPECT_NEAR(k.pitch_rate(psi), (k.pitch(psi + h) - k.pitch(psi - h)) / (2 * h) * k.omega(), 1e-7);
+  EXPECT_NEAR(k.pitch_rate(psi, t), (k.pitch(psi + h, t) - k.pitch(psi - h, t)) / (2 * h) * k.omega(),
+              1e-7);
   EXPECT_NEAR(k.azimuth(1, 0.0), pi, 1e-15);  // two blades, 180 deg apart
+}
+
+// The start ramp: zero pitch at t = 0, half of it at mid-ramp (3/4 - 2/8 = 1/2), all of it from
+// the ramp's end on, and a rate that is the time derivative of pitch(azimuth(t), t) (central
+// differences, step 1e-7 of the ramp: error ~1e-9 of the rate's scale; 1e-7 allowed).
+TEST(RotorKinematics, PitchRampStartsFromZeroSmoothly) {
+  Case c = hover_case();
+  c.operating.pitch = PitchControl{0.1, 0.02, -0.03, {}};
+  c.schedule.pitch_ramp_revolutions = 1.0;
+  const RotorKinematics k(c, 0.0);
+  const double T = 2.0 * pi / k.omega();
+  const double psi = 0.7;
+  const double full = k.pitch(psi, 2.0 * T);
+  EXPECT_NEAR(full, 0.1 + 0.02 * std::cos(psi) - 0.03 * std::sin(psi), 1e-15);
+  EXPECT_EQ(k.pitch(psi, 0.0), 0.0);
+  EXPECT_EQ(k.pitch_rate(psi, 0.0), 0.0);  // smooth start: no jump in rate either
+  EXPECT_NEAR(k.pitch(psi, 0.5 * T), 0.5 * full, 1e-15);
+  for (const double t : {0.1 * T, 0.3 * T, 0.8 * T, 1.5 * T}) {
+    const double h = 1e-7 * T;
+    const auto f = [&](double s) { return k.pitch(k.azimuth(0, s), s); };
+    EXPECT_NEAR(k.pitch_rate(k.azimuth(0, t), t), (f(t + h) - f(t - h)) / (2 * h), 1e-7) << t;
+  }
 }
 
 TEST(RotorKinematics, ForwardFlightFreeStreamWithShaftTilt) {
