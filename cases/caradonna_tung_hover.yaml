@@ -31,8 +31,15 @@ discretisation:
 wake:
   # Particles released from a coarse sheet need overlapping cores (twice the released panel size).
   core_size_factor: 2.0
+  # Strengths relaxed towards their field's vorticity every step (Pedrizzetti), and the pitch
+  # ramped up over the first revolution below: together they keep long runs of this rotor's wake
+  # (perf/README.md, "Wake robustness": at 8 x 20 panels, 10 deg steps, core factor 1 the run
+  # keeps CT at 0.0043-0.0046 from the 3rd to the 8th revolution and stops at 9.3, where without
+  # them it stops at 4.1).
+  relaxation: 0.3
 schedule:
   revolutions: 3
   load_ramp_revolutions: 0
+  pitch_ramp_revolutions: 1
 outputs:
   vtk_every_steps: 9
