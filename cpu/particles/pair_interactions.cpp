@@ -27,6 +27,8 @@ namespace {
 
 // The nine gradient moments M_ij = sum fp (r x alpha)_i r_j of one target, out[9]. A loop of its
 // own: with them in the velocity loop (15 reductions) GCC leaves the loop scalar, 20 times slower.
+// Its head repeats target_sums' on purpose: moving the pair terms into a helper returning them
+// (a struct, structured bindings) left every mode's loop scalar.
 template <Kernel K>
 RW_PARTICLE_CLONES void gradient_moments(const SourceArrays& s, float tx, float ty, float tz,
                                          float* out) {
