@@ -72,8 +72,8 @@ wake:
   relaxation: 0.3
   # The far wake behind the disc merged to O(0.15^2) accuracy at the rotor: fewer particles
   # in the O(N^2) sum over the 5 free-wake revolutions. Neither is in the reduced case: on two
-  # CPU cores the relaxation's gradient pass costs more than the step, and at 5 deg steps the
-  # cores are too large for any merge.
+  # CPU cores the relaxation's gradient pass costs about as much as the step, and at 5 deg steps
+  # the cores are too large for any merge.
   merge_theta: 0.15
 schedule:
   revolutions: 18

@@ -97,8 +97,8 @@ class Hart2Reduced(unittest.TestCase):
     ALLOWED = {"name", "description", "discretisation.chordwise_panels",
                "discretisation.spanwise_panels", "discretisation.azimuth_step",
                "wake.core_size_factor", "wake.prune_radius", "wake.max_shed_particles_per_edge",
-               # GPU-only helps: on two CPU cores the relaxation's gradient pass costs several
-               # steps, and at 5 deg steps the cores are too large for any merge.
+               # Left to the GPU case: on two CPU cores the relaxation's gradient pass costs about
+               # a step, and at 5 deg steps the cores are too large for any merge.
                "wake.relaxation", "wake.merge_theta",
                "schedule.revolutions",
                "schedule.load_ramp_revolutions", "schedule.wake_start_revolution",
