@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -325,6 +326,37 @@ void write_panels_vtp(const std::string& path, const PanelSurface& surface,
 }
 
 PvdIndex::PvdIndex(std::string path) : m_path(std::move(path)) { rewrite(); }
+
+PvdIndex PvdIndex::resume(std::string path, double before_s) {
+  std::vector<Entry> kept;
+  if (std::ifstream in{path}) {
+    // Only this writer's own lines: <DataSet timestep="t" group="" part="p" file="f"/>.
+    static const std::regex line(
+        R"re(<DataSet timestep="([^"]*)" group="" part="(-?[0-9]+)" file="([^"]*)"/>)re");
+    const auto unescaped = [](std::string s) {
+      for (const auto& [from, to] : {std::pair{"&lt;", "<"},
+                                     {"&gt;", ">"},
+                                     {"&quot;", "\""},
+                                     {"&apos;", "'"},
+                                     {"&amp;", "&"}})
+        for (std::size_t k; (k = s.find(from)) != std::string::npos;)
+          s.replace(k, std::strlen(from), to);
+      return s;
+    };
+    for (std::string l; std::getline(in, l);) {
+      std::smatch m;
+      if (l.find("<DataSet") == std::string::npos) continue;
+      if (!std::regex_search(l, m, line))
+        throw Error(path + ": not an index this program wrote: " + l);
+      const double t = std::stod(m[1].str());
+      if (t < before_s) kept.push_back({t, unescaped(m[3].str()), std::stoi(m[2].str())});
+    }
+  }
+  PvdIndex index(std::move(path));
+  index.m_entries = std::move(kept);
+  index.rewrite();
+  return index;
+}
 
 void PvdIndex::add(double time_s, const std::string& dataset_path, int part) {
   if (!std::isfinite(time_s)) throw Error(m_path + ": time of '" + dataset_path + "' not finite");

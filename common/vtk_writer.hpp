@@ -75,6 +75,12 @@ class PvdIndex {
   // Writes an empty, valid collection at `path` (parent directory must exist).
   explicit PvdIndex(std::string path);
 
+  // An index that continues the one a stopped run left at `path` (a restart): its data sets
+  // before `before_s` are kept, later ones (written after the checkpoint the run restarts from)
+  // dropped; a missing file gives an empty index. Throws rw::Error naming the file when it is not
+  // an index this writer wrote.
+  static PvdIndex resume(std::string path, double before_s);
+
   // Adds a data set shown at time `time_s`; `part` distinguishes data sets of the same time
   // (e.g. blades and wake), which ParaView then shows together.
   void add(double time_s, const std::string& dataset_path, int part = 0);

@@ -100,7 +100,8 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   std::vector<double> sig, flap0, torsion0;
   std::unique_ptr<SurfaceSourceRecorder> recorder;
   if (acoustic) recorder = std::make_unique<SurfaceSourceRecorder>(s.aero());
-  panel::RotorVtkSeries vtk(out_dir, c.outputs.vtk_every_steps);
+  panel::RotorVtkSeries vtk(out_dir, c.outputs.vtk_every_steps,
+                            restart ? std::optional<double>(t_restart) : std::nullopt);
   int step = s.steps();
   using Clock = std::chrono::steady_clock;
   const auto seconds_since = [](Clock::time_point t) {

@@ -50,11 +50,14 @@ void write_wake_vtp(RotorSolver& s, const std::string& path) {
   io::write_particles_vtp(path, cloud);
 }
 
-RotorVtkSeries::RotorVtkSeries(std::filesystem::path out_dir, int every_steps)
+RotorVtkSeries::RotorVtkSeries(std::filesystem::path out_dir, int every_steps,
+                               std::optional<double> resume_before_s)
     : m_dir(std::move(out_dir)), m_every(every_steps) {
   if (m_every <= 0) return;
   std::filesystem::create_directories(m_dir / "vtk");
-  m_pvd = std::make_unique<io::PvdIndex>((m_dir / "rotor.pvd").string());
+  const std::string index = (m_dir / "rotor.pvd").string();
+  m_pvd = std::make_unique<io::PvdIndex>(
+      resume_before_s ? io::PvdIndex::resume(index, *resume_before_s) : io::PvdIndex(index));
 }
 
 void RotorVtkSeries::maybe_write(int step, RotorSolver& s) {

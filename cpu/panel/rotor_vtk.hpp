@@ -4,6 +4,7 @@
 // of the state a run stopped in, so that a diverged wake can be looked at where it failed.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "common/vtk_writer.hpp"
@@ -17,8 +18,10 @@ void write_wake_vtp(RotorSolver& s, const std::string& path);
 
 class RotorVtkSeries {
  public:
-  // every_steps = 0: no series (the snapshot of a stopped run is still written).
-  RotorVtkSeries(std::filesystem::path out_dir, int every_steps);
+  // every_steps = 0: no series (the snapshot of a stopped run is still written). resume_before_s:
+  // a restarted run continues the index it left, keeping the data sets before that time.
+  RotorVtkSeries(std::filesystem::path out_dir, int every_steps,
+                 std::optional<double> resume_before_s = std::nullopt);
   // Blades and wake of step `step` into vtk/ and rotor.pvd, when the step is due.
   void maybe_write(int step, RotorSolver& s);
   // vtk/<name>_blades.vtp and vtk/<name>_wake.vtp, outside the series. Written on the way out of

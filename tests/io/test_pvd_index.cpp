@@ -73,6 +73,30 @@ TEST(PvdIndex, PathsAreRelativeToTheIndex) {
   EXPECT_EQ(sets[1].at("file"), "../elsewhere/wake.vtp");
 }
 
+// A restart continues the index: data sets before the restart time stay (paths and times as
+// written), those after it, which the restarted run writes again, go; no index yet is an empty one;
+// a file this writer did not write is an error naming it.
+TEST(PvdIndex, ResumeKeepsTheDataSetsBeforeTheRestart) {
+  const auto dir = test::scratch_dir();
+  {
+    io::PvdIndex index((dir / "run.pvd").string());
+    for (int k = 0; k < 4; ++k)
+      index.add(0.1 * k, (dir / "vtk" / ("w&" + std::to_string(k) + ".vtp")).string(), k % 2);
+  }
+  io::PvdIndex resumed = io::PvdIndex::resume((dir / "run.pvd").string(), 0.15);
+  EXPECT_EQ(resumed.size(), 2u);
+  resumed.add(0.2, (dir / "vtk" / "again.vtp").string());
+  const auto sets = test::xml_elements(read_text(dir / "run.pvd"), "DataSet");
+  ASSERT_EQ(sets.size(), 3u);
+  EXPECT_EQ(sets[0].at("file"), "vtk/w&0.vtp");  // the parser unescapes, as VTK's does
+  EXPECT_EQ(std::stod(sets[1].at("timestep")), 0.1);
+  EXPECT_EQ(sets[1].at("part"), "1");
+  EXPECT_EQ(sets[2].at("file"), "vtk/again.vtp");
+  EXPECT_EQ(io::PvdIndex::resume((dir / "none.pvd").string(), 1.0).size(), 0u);
+  { std::ofstream((dir / "other.pvd")) << "<DataSet file=\"x.vtp\" timestep=\"0\"/>\n"; }
+  EXPECT_THROW(io::PvdIndex::resume((dir / "other.pvd").string(), 1.0), Error);
+}
+
 TEST(PvdIndex, Errors) {
   const auto dir = test::scratch_dir();
   EXPECT_THROW(io::PvdIndex((dir / "missing" / "run.pvd").string()), Error);
