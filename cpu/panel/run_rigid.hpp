@@ -39,12 +39,12 @@ struct RigidRunSummary {
   int steps = 0;
   double revolutions = 0.0;
   std::size_t particles = 0;
-  std::size_t crossings =
-      0;                   // particles put back on their side of a blade (wake.push_out_crossings)
-  std::size_t merged = 0;  // particles removed by far-wake merging (wake.merge_theta)
+  // Particles put back on their side of a blade (wake.push_out_crossings) and removed by
+  // far-wake merging (wake.merge_theta).
+  std::size_t crossings = 0, merged = 0;
   int factorisations = 0;
   long refinements = 0;  // iterative-refinement corrections on earlier factorisations
-  StepTimings timings;  // summed over the run
+  StepTimings timings;   // summed over the run
   double wall_s = 0.0;
   bool periodic = false;  // stopped early by the periodicity tolerance
   // Why a step diverged, if so: the run stops there, and the rest describes it up to that step.
