@@ -56,6 +56,9 @@ wake:
   # scheme (CT 0.003536, steady to 1e-4 over the last three); before them the case had to run
   # without stretching. Factor 1 is not checked since.
   core_size_factor: 2.5
+  # The wake behind the disc merged to O(0.15^2) at the rotor: a third fewer particles, CT the
+  # same to 4 digits (perf/README.md, "Wake robustness").
+  merge_theta: 0.15
 schedule:
   revolutions: 6
   load_ramp_revolutions: 0
