@@ -47,7 +47,9 @@ RW_SEGMENT_CLONES void target_velocity(const SegmentArrays& s, double px, double
   out[2] = U2;
 }
 
-// Same with the gradient: out[3] velocity, then out[3 + 3 i + j] = du_i/dx_j.
+// Same with the gradient: out[3] velocity, then out[3 + 3 i + j] = du_i/dx_j. Its head repeats
+// target_velocity's on purpose: the simd loop vectorises on local restrict pointers and scalar
+// accumulators, which a shared helper returning the pair terms would hide from the compiler.
 RW_SEGMENT_CLONES void target_velocity_gradient(const SegmentArrays& s, double px, double py,
                                                 double pz, double target_core, double* out) {
   const double* __restrict ax = s.ax;
