@@ -63,6 +63,14 @@ class ParticleEngine {
   // a prescribed-transport wake. induced_velocity() at points still sums every particle. On by
   // default.
   virtual void set_mutual_induction(bool on) = 0;
+  // Pedrizzetti relaxation inside every following step (common/particle_relaxation.hpp), factor
+  // f in [0, 1]; 0 (the default) relaxes nothing. The step's last Runge-Kutta stage then evaluates
+  // the particles' full velocity gradient instead of its contraction with the strengths, takes the
+  // stretching from it, and after the stage's update turns every strength towards the vorticity
+  // of the particle field at that stage (external field excluded), as FLOWVPM relaxes in its last
+  // stage (Alvarez & Ning 2022): no gradient pass of its own, the vorticity O(dt) older than the
+  // step's end. Nothing is relaxed while mutual induction is off.
+  virtual void set_relaxation(double factor) = 0;
 
   // One time step of length dt_s starting at time_s: convect, stretch (and diffuse) every particle
   // with the configured integrator. Returns the diagnostics of the new state; throws

@@ -61,4 +61,12 @@ inline void check_batch(const ParticleArraysView& b) {
   }
 }
 
+// The factor handed to set_relaxation(), or InputError.
+inline double checked_relaxation(double factor) {
+  if (!(factor >= 0.0 && factor <= 1.0))
+    throw InputError("vortex-particle relaxation: the factor " + std::to_string(factor) +
+                     " must lie in [0, 1]");
+  return factor;
+}
+
 }  // namespace rw::particles

@@ -38,7 +38,6 @@ void put_step_timings(nlohmann::json& s, const panel::StepTimings& p, double wal
                     {"particles", p.particles},
                     {"particles_parts",
                      {{"engine_step", p.engine_step},
-                      {"relaxation", p.relaxation},
                       {"blade_crossings", p.crossings},
                       {"prune_and_merge", p.prune_merge}}},
                     {"wake_wait", p.wake_wait},

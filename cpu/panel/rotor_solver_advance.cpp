@@ -11,7 +11,6 @@
 #include "cpu/panel/rotor_solver.hpp"
 #include "cpu/panel/surface_crossing.hpp"
 #include "cpu/panel/wake_diagnosis.hpp"
-#include "cpu/particles/vorticity_relaxation.hpp"
 #include "cpu/particles/wake_merging.hpp"
 
 namespace rw::panel {
@@ -181,14 +180,15 @@ void RotorSolver::wake_step(double t, const Vec3& transport, bool free_wake) {
     for (std::size_t k = 0; k < cloud.size(); ++k) before[k] = cloud.position(k);
   }
   m_timings.crossings += seconds_since(part);
+  // Relaxed every k-th step by 1 - (1 - f)^k: as much as k steps of f would. The engine relaxes
+  // after the step's last stage, from the gradient that stage evaluates anyway; relaxation never
+  // lengthens a strength, so d.max_alpha still bounds them.
+  const WakeModel& w = m_case.wake;
+  const bool relax = free_wake && w.relaxation > 0.0 && m_steps % w.relaxation_every_steps == 0;
+  m_engine->set_relaxation(relax ? 1.0 - std::pow(1.0 - w.relaxation, w.relaxation_every_steps)
+                                 : 0.0);
   const particles::ParticleDiagnostics d = m_engine->step(m_dt, t, transport);
   m_timings.engine_step += seconds_since(part);
-  // Relaxation never lengthens a strength: d.max_alpha still bounds them.
-  const WakeModel& w = m_case.wake;
-  if (free_wake && w.relaxation > 0.0 && m_steps % w.relaxation_every_steps == 0)
-    particles::relax_to_vorticity(*m_engine,
-                                  1.0 - std::pow(1.0 - w.relaxation, w.relaxation_every_steps));
-  m_timings.relaxation += seconds_since(part);
   if (push_out) {
     m_engine->download(cloud);
     const CrossingCounts c =

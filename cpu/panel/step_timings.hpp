@@ -14,9 +14,9 @@ struct StepTimings {
   double particles = 0.0;       // particle engine step (with the panel field at every stage)
   double wake_wait = 0.0;       // host time blocked in finish_advance() (particles not hidden)
   double panel_field = 0.0;     // of which: the panel/strip field at the particles (all stages)
-  // Of `particles`: the engine's step, the relaxation, the push-out of blade crossings (with its
-  // two downloads), and the pruning and far-wake merging.
-  double engine_step = 0.0, relaxation = 0.0, crossings = 0.0, prune_merge = 0.0;
+  // Of `particles`: the engine's step (the relaxation inside it), the push-out of blade crossings
+  // (with its downloads), and the pruning and far-wake merging.
+  double engine_step = 0.0, crossings = 0.0, prune_merge = 0.0;
   double total() const {
     return geometry + influence + wake_on_blades + solve_loads + markers + particles;
   }

@@ -10,6 +10,7 @@
 #include "common/particle_engine.hpp"
 #include "common/particle_guards.hpp"
 #include "common/particle_integrators.hpp"
+#include "common/particle_relaxation.hpp"
 #include "common/particle_stability.hpp"
 #include "cpu/particles/host_diagnostics.hpp"
 #include "cpu/particles/pair_interactions.hpp"
@@ -71,13 +72,15 @@ class CpuParticleEngine final : public ParticleEngine {
 
   void set_external_field(ExternalField* field) override { m_external = field; }
   void set_mutual_induction(bool on) override { m_mutual = on; }
+  void set_relaxation(double factor) override { m_relaxation = checked_relaxation(factor); }
 
   ParticleDiagnostics step(double dt, double time, const Vec3& free_stream) override {
     const LowStorageTableau tab = tableau(m_options.integrator);
     const std::size_t n = count();
     for (auto& v : m_dq) v.assign(n, 0.0f);
+    const bool relax = m_relaxation > 0.0 && m_mutual;
     for (int k = 0; k < tab.stages; ++k) {
-      rhs(time + tab.c[k] * dt, free_stream);
+      rhs(time + tab.c[k] * dt, free_stream, relax && k == tab.stages - 1);
       const float A = float(tab.A[k]);
       const float B = float(tab.B[k]);
       const float h = float(dt);
@@ -92,6 +95,7 @@ class CpuParticleEngine final : public ParticleEngine {
         }
       }
     }
+    if (relax) relax_strengths();
     if (m_options.limit_cores_to_step) {
       const float q = float(core_limit_coefficient(dt, m_options.kernel, m_options.integrator));
       float* __restrict s = m_state[6].data();
@@ -214,8 +218,9 @@ class CpuParticleEngine final : public ParticleEngine {
             m_state[4].data(), m_state[5].data(), m_state[6].data(), count()};
   }
 
-  // Right-hand side of all seven fields at the current state into m_rhs.
-  void rhs(double time, const Vec3& free_stream) {
+  // Right-hand side of all seven fields at the current state into m_rhs; with_vorticity: from the
+  // particles' full velocity gradient, whose curl is left in m_omega.
+  void rhs(double time, const Vec3& free_stream, bool with_vorticity = false) {
     const std::size_t n = count();
     const float U[3] = {float(free_stream.x), float(free_stream.y), float(free_stream.z)};
     for (int f = 0; f < 3; ++f) m_rhs[f].assign(n, U[f]);
@@ -226,9 +231,15 @@ class CpuParticleEngine final : public ParticleEngine {
     for (std::size_t i = 0; i < n; ++i)
       m_rhs[6][i] = spread ? float(m_options.kinematic_viscosity_m2_s) / m_state[6][i] : 0.0f;
 
-    const cpu::PairMode mode = mode_for(m_options.stretching);
+    const cpu::PairMode mode =
+        with_vorticity ? cpu::PairMode::gradient : mode_for(m_options.stretching);
     cpu::PairOutputs o{m_rhs[0].data(), m_rhs[1].data(), m_rhs[2].data()};
-    if (mode != cpu::PairMode::velocity) {
+    if (mode == cpu::PairMode::gradient) {
+      for (int k = 0; k < 9; ++k) {
+        m_grad[k].assign(n, 0.0f);
+        o.grad[k] = m_grad[k].data();
+      }
+    } else if (mode != cpu::PairMode::velocity) {
       o.dalpha_x = m_rhs[3].data();
       o.dalpha_y = m_rhs[4].data();
       o.dalpha_z = m_rhs[5].data();
@@ -238,7 +249,51 @@ class CpuParticleEngine final : public ParticleEngine {
                              {m_state[0].data(), m_state[1].data(), m_state[2].data(),
                               m_state[3].data(), m_state[4].data(), m_state[5].data(), n},
                              o);
+    if (mode == cpu::PairMode::gradient) {
+      if (m_options.stretching != Stretching::none) add_stretching(m_grad);
+      for (auto& w : m_omega) w.resize(n);
+      for (std::size_t p = 0; p < n; ++p) {
+        float g[9];
+        for (int k = 0; k < 9; ++k) g[k] = m_grad[k][p];
+        const Vec3f w = curl_of_gradient(g);
+        m_omega[0][p] = w.x;
+        m_omega[1][p] = w.y;
+        m_omega[2][p] = w.z;
+      }
+    }
     if (m_external) add_external(time);
+  }
+
+  // Strengths turned towards m_omega by m_relaxation.
+  void relax_strengths() {
+    const std::size_t n = count();
+    float largest = 0.0f;
+    for (std::size_t p = 0; p < n; ++p)
+      largest = std::max(largest, norm(Vec3f{m_omega[0][p], m_omega[1][p], m_omega[2][p]}));
+    const float floor = float(kRelaxationOmegaFloor) * largest;
+    const float f = float(m_relaxation);
+    for (std::size_t p = 0; p < n; ++p) {
+      const Vec3f a =
+          relaxed_strength(Vec3f{m_state[3][p], m_state[4][p], m_state[5][p]},
+                           Vec3f{m_omega[0][p], m_omega[1][p], m_omega[2][p]}, f, floor);
+      m_state[3][p] = a.x;
+      m_state[4][p] = a.y;
+      m_state[5][p] = a.z;
+    }
+  }
+
+  // dalpha += stretching of alpha by the velocity gradient g (du_i/dx_j at 3 i + j).
+  void add_stretching(const std::array<std::vector<float>, 9>& g) {
+    const std::size_t n = count();
+    const bool transposed = m_options.stretching == Stretching::transposed;
+    for (std::size_t p = 0; p < n; ++p) {
+      const float a[3] = {m_state[3][p], m_state[4][p], m_state[5][p]};
+      for (int i = 0; i < 3; ++i) {
+        float s = 0.0f;
+        for (int j = 0; j < 3; ++j) s += a[j] * (transposed ? g[3 * j + i][p] : g[3 * i + j][p]);
+        m_rhs[3 + i][p] += s;
+      }
+    }
   }
 
   // External velocity and, for stretching, its gradient contracted with alpha.
@@ -253,26 +308,18 @@ class CpuParticleEngine final : public ParticleEngine {
       }
     }
     m_external->add_velocity(particles(), out, want_gradient, time, nullptr);
-    if (!want_gradient) return;
-    const bool transposed = m_options.stretching == Stretching::transposed;
-    for (std::size_t p = 0; p < n; ++p) {
-      const float a[3] = {m_state[3][p], m_state[4][p], m_state[5][p]};
-      for (int i = 0; i < 3; ++i) {
-        float s = 0.0f;
-        for (int j = 0; j < 3; ++j)
-          s += a[j] * (transposed ? m_ext_grad[3 * j + i][p] : m_ext_grad[3 * i + j][p]);
-        m_rhs[3 + i][p] += s;
-      }
-    }
+    if (want_gradient) add_stretching(m_ext_grad);
   }
 
   ParticleOptions m_options;
   Fields m_state, m_dq, m_rhs;
-  std::array<std::vector<float>, 9> m_ext_grad;
+  std::array<std::vector<float>, 9> m_ext_grad, m_grad;
+  std::array<std::vector<float>, 3> m_omega;
   std::vector<std::int32_t> m_tag;
   std::vector<float> m_birth;
   ExternalField* m_external = nullptr;
   bool m_mutual = true;
+  double m_relaxation = 0.0;
   double m_max_alpha = 0.0;  // max |alpha| of the current state (growth guard)
   ParticleArrays m_download;
 };

@@ -26,14 +26,15 @@ RelaxationCounts relax_to_vorticity(ParticleEngine& engine, double factor) {
     omega[k] = curl_of_gradient(&g[9 * k]);
     largest = std::max(largest, norm(omega[k]));
   }
+  const double floor = kRelaxationOmegaFloor * largest;
   for (std::size_t k = 0; k < n; ++k) {
-    const double w = norm(omega[k]);
     const Vec3 a = cloud.alpha(k);
     const double m = norm(a);
-    if (!(w > 1e-12 * largest) || m == 0.0) continue;
-    const Vec3 e = omega[k] / w;
-    out.max_turn_rad = std::max(out.max_turn_rad, std::acos(std::clamp(dot(a, e) / m, -1.0, 1.0)));
-    const Vec3 r = a * (1.0 - factor) + e * (factor * m);
+    const double w = norm(omega[k]);
+    if (!(w > floor) || m == 0.0) continue;
+    out.max_turn_rad =
+        std::max(out.max_turn_rad, std::acos(std::clamp(dot(a, omega[k]) / (m * w), -1.0, 1.0)));
+    const Vec3 r = relaxed_strength(a, omega[k], factor, floor);
     cloud.alpha_x[k] = static_cast<float>(r.x);
     cloud.alpha_y[k] = static_cast<float>(r.y);
     cloud.alpha_z[k] = static_cast<float>(r.z);

@@ -132,6 +132,7 @@ class CudaParticleEngine final : public ParticleEngine {
 
   void set_external_field(ExternalField* field) override { m_external = field; }
   void set_mutual_induction(bool on) override { m_mutual = on; }
+  void set_relaxation(double factor) override { m_relaxation = checked_relaxation(factor); }
 
   ParticleDiagnostics step(double dt, double time, const Vec3& free_stream) override {
     const LowStorageTableau tab = tableau(m_options.integrator);
@@ -146,10 +147,15 @@ class CudaParticleEngine final : public ParticleEngine {
       dq.f[f] = m_dq[f].get();
       gpu::fill(dq.f[f], 0.0f, m_n, s);
     }
+    const bool relax = m_relaxation > 0.0 && m_mutual;
     for (int st = 0; st < tab.stages; ++st) {
-      rhs(time + tab.c[st] * dt, free_stream);
+      rhs(time + tab.c[st] * dt, free_stream, relax && st == tab.stages - 1);
       for (int f = 0; f < kFields; ++f) k.f[f] = m_rhs[f].get();
       gpu::low_storage_update(y, dq, k, float(tab.A[st]), float(tab.B[st]), float(dt), m_n, s);
+    }
+    if (relax) {
+      const float* w[3] = {m_omega[0].get(), m_omega[1].get(), m_omega[2].get()};
+      gpu::relax_strengths(y, w, float(m_relaxation), m_omega_max.get(), m_n, s);
     }
     if (m_options.limit_cores_to_step)
       gpu::limit_cores(y, float(core_limit_coefficient(dt, m_options.kernel, m_options.integrator)),
@@ -322,8 +328,10 @@ class CudaParticleEngine final : public ParticleEngine {
             m_state.f[4].get(), m_state.f[5].get(), m_state.f[6].get(), m_n};
   }
 
-  // Right-hand side of the seven fields at the current state into m_rhs (on the compute stream).
-  void rhs(double time, const Vec3& free_stream) {
+  // Right-hand side of the seven fields at the current state into m_rhs (on the compute stream);
+  // with_vorticity: from the particles' full velocity gradient, whose curl is left in m_omega
+  // (its largest norm in m_omega_max).
+  void rhs(double time, const Vec3& free_stream, bool with_vorticity = false) {
     cudaStream_t s = m_compute.get();
     const std::size_t n = m_n;
     for (auto& a : m_rhs) a.reserve(n, 0, s);
@@ -333,7 +341,8 @@ class CudaParticleEngine final : public ParticleEngine {
     const bool spread = m_options.diffusion == Diffusion::core_spreading;
     gpu::core_rhs(m_state.f[6].get(), m_rhs[6].get(),
                   spread ? float(m_options.kinematic_viscosity_m2_s) : 0.0f, n, s);
-    const gpu::PairMode mode = mode_for(m_options.stretching);
+    const gpu::PairMode mode =
+        with_vorticity ? gpu::PairMode::gradient : mode_for(m_options.stretching);
     gpu::OutputPointers o{m_rhs[0].get(),
                           m_rhs[1].get(),
                           m_rhs[2].get(),
@@ -341,13 +350,38 @@ class CudaParticleEngine final : public ParticleEngine {
                           m_rhs[4].get(),
                           m_rhs[5].get(),
                           {}};
+    if (with_vorticity) {
+      for (int c = 0; c < 9; ++c) {
+        m_grad[c].reserve(n, 0, s);
+        gpu::fill(m_grad[c].get(), 0.0f, n, s);
+        o.grad[c] = m_grad[c].get();
+      }
+    }
     if (m_mutual)
       gpu::pair_interactions(m_options.kernel, mode, sources(),
                              {m_state.f[0].get(), m_state.f[1].get(), m_state.f[2].get(),
                               m_state.f[3].get(), m_state.f[4].get(), m_state.f[5].get(), n},
                              o, m_options.cuda_block_size, gpu::default_targets_per_thread(mode),
                              s);
+    if (with_vorticity) {
+      if (m_options.stretching != Stretching::none)
+        add_stretching(m_grad, m_options.stretching == Stretching::transposed);
+      for (auto& a : m_omega) a.reserve(n, 0, s);
+      m_omega_max.reserve(1, 0, s);
+      RW_CUDA_CHECK(cudaMemsetAsync(m_omega_max.get(), 0, sizeof(unsigned), s));
+      float* w[3] = {m_omega[0].get(), m_omega[1].get(), m_omega[2].get()};
+      gpu::vorticity_from_gradient(o.grad, w, m_omega_max.get(), n, s);
+    }
     if (m_external) add_external(time);
+  }
+
+  // dalpha (m_rhs) += stretching of the strengths by the velocity gradient g.
+  void add_stretching(std::array<DeviceArray<float>, 9>& g, bool transposed) {
+    const float* a[3] = {m_state.f[3].get(), m_state.f[4].get(), m_state.f[5].get()};
+    float* da[3] = {m_rhs[3].get(), m_rhs[4].get(), m_rhs[5].get()};
+    float* gp[9];
+    for (int c = 0; c < 9; ++c) gp[c] = g[c].get();
+    gpu::add_stretching_from_gradient(a, gp, da, transposed, m_n, m_compute.get());
   }
 
   void add_external(double time) {
@@ -363,11 +397,7 @@ class CudaParticleEngine final : public ParticleEngine {
       }
     }
     m_external->add_velocity(particles(), out, want_gradient, time, s);
-    if (!want_gradient) return;
-    const float* a[3] = {m_state.f[3].get(), m_state.f[4].get(), m_state.f[5].get()};
-    float* da[3] = {m_rhs[3].get(), m_rhs[4].get(), m_rhs[5].get()};
-    gpu::add_external_stretching(a, out.grad, da, m_options.stretching == Stretching::transposed, n,
-                                 s);
+    if (want_gradient) add_stretching(m_ext_grad, m_options.stretching == Stretching::transposed);
   }
 
   ParticleOptions m_options;
@@ -376,7 +406,9 @@ class CudaParticleEngine final : public ParticleEngine {
   gpu::Event m_order, m_upload_done, m_download_done;
   DeviceSet m_state, m_scratch, m_snapshot;
   std::array<DeviceArray<float>, kFields> m_dq, m_rhs;
-  std::array<DeviceArray<float>, 9> m_ext_grad;
+  std::array<DeviceArray<float>, 9> m_ext_grad, m_grad;
+  std::array<DeviceArray<float>, 3> m_omega;
+  DeviceArray<unsigned> m_omega_max;
   std::array<DeviceArray<float>, 3> m_points;
   std::array<DeviceArray<float>, 12> m_point_out;
   PinnedArray<float> m_point_stage, m_result_stage;
@@ -388,6 +420,7 @@ class CudaParticleEngine final : public ParticleEngine {
   std::size_t m_n = 0;
   ExternalField* m_external = nullptr;
   bool m_mutual = true;
+  double m_relaxation = 0.0;
   double m_max_alpha = 0.0;
   bool m_max_alpha_stale = false;
 };

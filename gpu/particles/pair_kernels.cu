@@ -35,7 +35,7 @@ __global__ void pair_kernel(SourcePointers s, TargetPointers t, OutputPointers o
 
   Vec3f xt[TPT], at[TPT];
   PairSums<float> acc[TPT];
-  float Mg[M == PairMode::gradient ? 9 : 1] = {};
+  float Mg[TPT][M == PairMode::gradient ? 9 : 1] = {};
 #pragma unroll
   for (int q = 0; q < TPT; ++q) {
     const std::size_t i = first + std::size_t(q) * B;
@@ -86,7 +86,7 @@ __global__ void pair_kernel(SourcePointers s, TargetPointers t, OutputPointers o
         } else if constexpr (M == PairMode::classical) {
           add_classical(r, as, at[q], f, fp, acc[q]);
         } else {
-          add_gradient(r, as, f, fp, acc[q].U, acc[q].A, Mg);
+          add_gradient(r, as, f, fp, acc[q].U, acc[q].A, Mg[q]);
         }
       }
     }
@@ -109,7 +109,7 @@ __global__ void pair_kernel(SourcePointers s, TargetPointers t, OutputPointers o
       add(&o.dalpha_z[i], da.z);
     } else if constexpr (M == PairMode::gradient) {
       float g[9];
-      finish_gradient(Mg, acc[q].A, g);
+      finish_gradient(Mg[q], acc[q].A, g);
 #pragma unroll
       for (int c = 0; c < 9; ++c) add(&o.grad[c][i], g[c]);
     }
@@ -147,23 +147,19 @@ void launch(const SourcePointers& s, const TargetPointers& t, const OutputPointe
 template <Kernel K, PairMode M>
 void launch_tpt(int tpt, const SourcePointers& s, const TargetPointers& t, const OutputPointers& o,
                 int block, cudaStream_t stream) {
-  if constexpr (M == PairMode::gradient) {
-    launch<K, M, 1>(s, t, o, block, stream);
-  } else {
-    switch (tpt) {
-      case 1:
-        launch<K, M, 1>(s, t, o, block, stream);
-        break;
-      case 2:
-        launch<K, M, 2>(s, t, o, block, stream);
-        break;
-      case 4:
-        launch<K, M, 4>(s, t, o, block, stream);
-        break;
-      default:
-        throw rw::Error("pair_interactions: targets_per_thread must be 1, 2 or 4, got " +
-                        std::to_string(tpt));
-    }
+  switch (tpt) {
+    case 1:
+      launch<K, M, 1>(s, t, o, block, stream);
+      break;
+    case 2:
+      launch<K, M, 2>(s, t, o, block, stream);
+      break;
+    case 4:
+      launch<K, M, 4>(s, t, o, block, stream);
+      break;
+    default:
+      throw rw::Error("pair_interactions: targets_per_thread must be 1, 2 or 4, got " +
+                      std::to_string(tpt));
   }
 }
 

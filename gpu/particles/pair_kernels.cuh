@@ -30,7 +30,7 @@ struct OutputPointers {
   float* grad[9];
 };
 
-// targets_per_thread: 1, 2 or 4 (register blocking; gradient mode always uses 1).
+// targets_per_thread: 1, 2 or 4 (register blocking).
 void pair_interactions(Kernel kernel, PairMode mode, const SourcePointers& sources,
                        const TargetPointers& targets, const OutputPointers& out, int block_size,
                        int targets_per_thread, cudaStream_t stream);

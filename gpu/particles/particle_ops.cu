@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cub/device/device_select.cuh>
 
+#include "common/particle_relaxation.hpp"
 #include "common/particle_stability.hpp"
 #include "common/vec3.hpp"
 #include "gpu/particles/particle_ops.cuh"
@@ -60,6 +61,33 @@ __global__ void ext_stretch_kernel(Ptr3 a, MutPtr9 g, MutPtr3 da, bool transpose
     for (int j = 0; j < 3; ++j) s += al[j] * (transposed ? g.p[3 * j + i][p] : g.p[3 * i + j][p]);
     da.p[i][p] += s;
   }
+}
+
+__global__ void vorticity_kernel(MutPtr9 g, MutPtr3 omega, unsigned* max_bits, std::size_t n) {
+  const std::size_t p = std::size_t(blockIdx.x) * blockDim.x + threadIdx.x;
+  if (p >= n) return;
+  float gp[9];
+#pragma unroll
+  for (int k = 0; k < 9; ++k) gp[k] = g.p[k][p];
+  const Vec3f w = curl_of_gradient(gp);
+  omega.p[0][p] = w.x;
+  omega.p[1][p] = w.y;
+  omega.p[2][p] = w.z;
+  const float m = norm(w);
+  if (isfinite(m)) atomicMax(max_bits, __float_as_uint(m));
+}
+
+__global__ void relax_kernel(Fields7 y, Ptr3 omega, float factor, const unsigned* max_bits,
+                             std::size_t n) {
+  const std::size_t p = std::size_t(blockIdx.x) * blockDim.x + threadIdx.x;
+  if (p >= n) return;
+  const float floor = float(kRelaxationOmegaFloor) * __uint_as_float(*max_bits);
+  const Vec3f a{y.f[3][p], y.f[4][p], y.f[5][p]};
+  const Vec3f w{omega.p[0][p], omega.p[1][p], omega.p[2][p]};
+  const Vec3f r = relaxed_strength(a, w, factor, floor);
+  y.f[3][p] = r.x;
+  y.f[4][p] = r.y;
+  y.f[5][p] = r.z;
 }
 
 __global__ void prune_flags_kernel(PruneArrays in, std::size_t n, PruneCriteria c, double time,
@@ -194,15 +222,33 @@ void core_rhs(const float* sigma, float* dsigma, float nu, std::size_t n, cudaSt
   RW_CUDA_CHECK_LAUNCH();
 }
 
-void add_external_stretching(const float* const alpha[3], float* const grad[9],
-                             float* const dalpha[3], bool transposed, std::size_t n,
-                             cudaStream_t stream) {
+void add_stretching_from_gradient(const float* const alpha[3], float* const grad[9],
+                                  float* const dalpha[3], bool transposed, std::size_t n,
+                                  cudaStream_t stream) {
   if (n == 0) return;
   Ptr3 a{{alpha[0], alpha[1], alpha[2]}};
   MutPtr9 g;
   for (int k = 0; k < 9; ++k) g.p[k] = grad[k];
   MutPtr3 d{{dalpha[0], dalpha[1], dalpha[2]}};
   ext_stretch_kernel<<<blocks_for(n), kBlock, 0, stream>>>(a, g, d, transposed, n);
+  RW_CUDA_CHECK_LAUNCH();
+}
+
+void vorticity_from_gradient(float* const grad[9], float* const omega[3], unsigned* max_bits,
+                             std::size_t n, cudaStream_t stream) {
+  if (n == 0) return;
+  MutPtr9 g;
+  for (int k = 0; k < 9; ++k) g.p[k] = grad[k];
+  MutPtr3 w{{omega[0], omega[1], omega[2]}};
+  vorticity_kernel<<<blocks_for(n), kBlock, 0, stream>>>(g, w, max_bits, n);
+  RW_CUDA_CHECK_LAUNCH();
+}
+
+void relax_strengths(const Fields7& y, const float* const omega[3], float factor,
+                     const unsigned* max_bits, std::size_t n, cudaStream_t stream) {
+  if (n == 0) return;
+  Ptr3 w{{omega[0], omega[1], omega[2]}};
+  relax_kernel<<<blocks_for(n), kBlock, 0, stream>>>(y, w, factor, max_bits, n);
   RW_CUDA_CHECK_LAUNCH();
 }
 

@@ -29,10 +29,19 @@ void limit_cores(const Fields7& y, float q, std::size_t n, cudaStream_t stream);
 // dsigma/dt = nu / sigma (core spreading) or 0.
 void core_rhs(const float* sigma, float* dsigma, float nu, std::size_t n, cudaStream_t stream);
 
-// dalpha_i += alpha_j G_ji (transposed) or alpha_j G_ij (classical), G = external gradient.
-void add_external_stretching(const float* const alpha[3], float* const grad[9],
-                             float* const dalpha[3], bool transposed, std::size_t n,
-                             cudaStream_t stream);
+// dalpha_i += alpha_j G_ji (transposed) or alpha_j G_ij (classical), G a velocity gradient.
+void add_stretching_from_gradient(const float* const alpha[3], float* const grad[9],
+                                  float* const dalpha[3], bool transposed, std::size_t n,
+                                  cudaStream_t stream);
+
+// omega = curl of the gradient G (common/particle_relaxation.hpp); *max_bits becomes the bits of
+// the largest |omega| (it must hold 0 before: non-negative floats order as their bit patterns).
+void vorticity_from_gradient(float* const grad[9], float* const omega[3], unsigned* max_bits,
+                             std::size_t n, cudaStream_t stream);
+
+// alpha <- relaxed_strength(alpha, omega, factor, kRelaxationOmegaFloor * largest |omega|).
+void relax_strengths(const Fields7& y, const float* const omega[3], float factor,
+                     const unsigned* max_bits, std::size_t n, cudaStream_t stream);
 
 // Removes particles meeting the criteria from the nine arrays (7 float fields, tag, birth time)
 // by stream compaction (cub::DeviceSelect::Flagged) into the scratch arrays, which the caller then

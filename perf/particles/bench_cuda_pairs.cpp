@@ -93,7 +93,12 @@ void sizes(benchmark::internal::Benchmark* b, int tpt, int block) {
 BENCHMARK(BM_CudaPairsTransposed)->Apply([](auto* b) { sizes(b, 2, 128); }) -> UseManualTime();
 BENCHMARK(BM_CudaPairsTransposed)->Apply([](auto* b) { sizes(b, 1, 128); }) -> UseManualTime();
 BENCHMARK(BM_CudaPairsVelocity)->Apply([](auto* b) { sizes(b, 2, 128); }) -> UseManualTime();
-BENCHMARK(BM_CudaPairsGradient)->Args({1 << 18, 1, 128})->UseManualTime();
+BENCHMARK(BM_CudaPairsGradient)
+    ->Args({1 << 18, 1, 128})
+    ->Args({1 << 18, 2, 128})
+    ->Args({1 << 17, 1, 128})
+    ->Args({1 << 17, 2, 128})
+    ->UseManualTime();
 BENCHMARK(BM_CudaPairsTransposed)
     ->ArgsProduct({{1 << 18}, {1, 2, 4}, {64, 128, 256, 512}})
     ->UseManualTime()

@@ -150,7 +150,9 @@ TEST_P(CoreStability, RelaxationTurnsStrengthsOntoTheirFieldsVorticity) {
     for (int k = 0; k < times; ++k) {
       const RelaxationCounts c = relax_to_vorticity(*e, f);
       EXPECT_EQ(c.relaxed, a.size());
-      if (k == 0) EXPECT_NEAR(c.max_turn_rad, tilt * (1.0 - 0.1), 0.06 * tilt);
+      if (k == 0) {
+        EXPECT_NEAR(c.max_turn_rad, tilt * (1.0 - 0.1), 0.06 * tilt);
+      }
     }
     ParticleArrays out;
     e->download(out);
@@ -172,6 +174,44 @@ TEST_P(CoreStability, RelaxationTurnsStrengthsOntoTheirFieldsVorticity) {
   e->append(filament(0.0).view());
   EXPECT_LT(relax_to_vorticity(*e, 1.0).max_turn_rad, 1e-3);
   EXPECT_THROW(relax_to_vorticity(*e, 1.5), InputError);
+}
+
+// The relaxation the engine does inside its step (set_relaxation) against a pass of its own
+// after the step: the step's last stage evaluates the vorticity O(dt) before the step's end, so
+// over a step of 1e-6 s (the filament turns at about 30 rad/s: 3e-5 of a radian) the two agree
+// to 1e-4 of the largest strength, FP32 round-off included; the relaxation itself moves the
+// tilted strengths by about f * tilt = 0.1 of it. Off while mutual induction is off.
+TEST_P(CoreStability, RelaxationInsideTheStepMatchesAPassAfterIt) {
+  const double dt = 1e-6, f = 0.5;
+  const ParticleArrays a = filament(0.2);
+  const auto stepped = [&](bool inside, bool after, bool mutual = true) {
+    auto e = make();
+    e->append(a.view());
+    e->set_mutual_induction(mutual);
+    e->set_relaxation(inside ? f : 0.0);
+    e->step(dt, 0.0, {});
+    if (after) relax_to_vorticity(*e, f);
+    ParticleArrays out;
+    e->download(out);
+    return out;
+  };
+  const auto largest_difference = [](const ParticleArrays& x, const ParticleArrays& y) {
+    double d = 0.0;
+    for (std::size_t k = 0; k < x.size(); ++k) d = std::max(d, norm(x.alpha(k) - y.alpha(k)));
+    return d;
+  };
+  const double scale = kGamma * kSpacing;
+  const ParticleArrays inside = stepped(true, false), after = stepped(false, true);
+  const ParticleArrays plain = stepped(false, false);
+  const double gap = largest_difference(inside, after) / scale;
+  const double moved = largest_difference(inside, plain) / scale;
+  std::printf("[ info ] relaxed inside vs after the step: %.3g; relaxation moved %.3g\n", gap,
+              moved);
+  EXPECT_LT(gap, 1e-4);
+  EXPECT_GT(moved, 0.05);
+  EXPECT_LT(largest_difference(stepped(true, false, false), stepped(false, false, false)), 1e-12);
+  auto e = make();
+  EXPECT_THROW(e->set_relaxation(-0.1), InputError);
 }
 
 }  // namespace
