@@ -10,6 +10,7 @@
 //   dsigma_p/dt = nu / sigma_p                      (core spreading only)
 // with u_particles the regularised Biot-Savart sum in common/vortex_kernels.hpp.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -98,6 +99,11 @@ class ParticleEngine {
   // changes the particle set (append, prune, clear, step). For ExternalField implementations
   // and device-side post-processing.
   virtual ParticleArraysView particles() const = 0;
+
+  // Moves the particles index[k] to position[k] (host arrays of equal length; a few particles:
+  // the push-out of blade crossings), leaving everything else as it is. InputError for an index
+  // out of range or a non-finite position.
+  virtual void move(std::span<const std::uint32_t> index, std::span<const Vec3f> position) = 0;
 
   // Removes particles matching any criterion (stream compaction; order preserved). Returns the
   // number removed.

@@ -4,11 +4,13 @@
 // particle beyond the distance bound stops the run with a DivergenceError that says which and
 // where.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
 #include "common/error.hpp"
 #include "common/particle_types.hpp"
+#include "common/vec3.hpp"
 
 namespace rw::particles {
 
@@ -58,6 +60,22 @@ inline void check_batch(const ParticleArraysView& b) {
     if (!(b.sigma[i] > 0.0f))
       throw InputError("particle batch, entry " + std::to_string(i) +
                        ": sigma = " + std::to_string(b.sigma[i]) + " m: expected a core size > 0");
+  }
+}
+
+// The arguments of move(): equal lengths, indices below count, finite positions; or InputError.
+inline void check_move(std::size_t count, std::size_t indices, const std::uint32_t* index,
+                       std::size_t positions, const Vec3f* position) {
+  if (indices != positions)
+    throw InputError("particle move: " + std::to_string(indices) + " indices but " +
+                     std::to_string(positions) + " positions");
+  for (std::size_t k = 0; k < indices; ++k) {
+    if (index[k] >= count)
+      throw InputError("particle move, entry " + std::to_string(k) + ": index " +
+                       std::to_string(index[k]) + " but " + std::to_string(count) + " particles");
+    if (!std::isfinite(position[k].x + position[k].y + position[k].z))
+      throw InputError("particle move, entry " + std::to_string(k) +
+                       ": the position must be finite");
   }
 }
 

@@ -193,10 +193,12 @@ void RotorSolver::wake_step(double t, const Vec3& transport, bool free_wake) {
     m_engine->download(cloud);
     const CrossingCounts c =
         push_out_crossings(m_surface, m_dt, before, cloud, kCrossingClearanceChords);
-    if (c.moved > 0) {
-      m_engine->clear();
-      m_engine->append(cloud.view());
+    std::vector<Vec3f> moved(c.moved_index.size());
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      const std::uint32_t i = c.moved_index[k];
+      moved[k] = {cloud.x[i], cloud.y[i], cloud.z[i]};
     }
+    m_engine->move(c.moved_index, moved);
     m_crossings += c.moved;
   }
   m_timings.crossings += seconds_since(part);

@@ -83,9 +83,12 @@ CrossingCounts push_out_crossings(const std::vector<SurfacePanels>& surfaces, do
   std::vector<Capsule> caps;
   for (const SurfacePanels& s : surfaces) caps.push_back(capsule_of(s, dt));
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(after.size());
-  std::size_t examined = 0, moved = 0;
+  if (after.size() > std::numeric_limits<std::uint32_t>::max())
+    throw Error("push_out_crossings: more particles than 32-bit indices address");
+  std::size_t examined = 0;
+  std::vector<std::uint8_t> moved(after.size(), 0);
   // Particles are independent; each meets the blades in order, as it would one after another.
-#pragma omp parallel for schedule(dynamic, 1024) reduction(+ : examined, moved)
+#pragma omp parallel for schedule(dynamic, 1024) reduction(+ : examined)
   for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     const Vec3 x0 = before[k];
@@ -104,10 +107,15 @@ CrossingCounts push_out_crossings(const std::vector<SurfacePanels>& surfaces, do
         for (int i = 0; i < s.nc && !done; ++i)
           done = push_off_panel(s, j * s.nc + i, dt, x0, after, k, clearance_chords);
       }
-      if (done) ++moved;
+      if (done) moved[k] = 1;
     }
   }
-  return {moved, examined};
+  CrossingCounts c;
+  c.examined = examined;
+  for (std::size_t k = 0; k < moved.size(); ++k)
+    if (moved[k]) c.moved_index.push_back(static_cast<std::uint32_t>(k));
+  c.moved = c.moved_index.size();
+  return c;
 }
 
 }  // namespace rw::panel

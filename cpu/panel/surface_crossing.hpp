@@ -11,6 +11,7 @@
 // motion), so a particle the blade sweeps through is caught as well as one that flows through it.
 // The particle is moved along the normal to `clearance` on its original side.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "common/particle_types.hpp"
@@ -21,6 +22,7 @@ namespace rw::panel {
 struct CrossingCounts {
   std::size_t moved = 0;     // particles put back
   std::size_t examined = 0;  // particles near enough to a blade to be tested panel by panel
+  std::vector<std::uint32_t> moved_index;  // which, ascending (a few per step of 1e5)
 };
 
 // `before` holds the positions at the start of the step, `after` the particles at its end, in the

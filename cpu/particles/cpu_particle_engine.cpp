@@ -166,6 +166,15 @@ class CpuParticleEngine final : public ParticleEngine {
             m_birth.data(),    count()};
   }
 
+  void move(std::span<const std::uint32_t> index, std::span<const Vec3f> position) override {
+    check_move(count(), index.size(), index.data(), position.size(), position.data());
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      m_state[0][index[k]] = position[k].x;
+      m_state[1][index[k]] = position[k].y;
+      m_state[2][index[k]] = position[k].z;
+    }
+  }
+
   std::size_t prune(const PruneCriteria& c, double time) override {
     const std::size_t n = count();
     std::size_t kept = 0;

@@ -245,6 +245,22 @@ class CudaParticleEngine final : public ParticleEngine {
             m_state.birth.get(), m_n};
   }
 
+  void move(std::span<const std::uint32_t> index, std::span<const Vec3f> position) override {
+    check_move(m_n, index.size(), index.data(), position.size(), position.data());
+    const std::size_t n = index.size();
+    if (n == 0) return;
+    cudaStream_t s = m_compute.get();
+    m_move_index.reserve(n, 0, s);
+    m_move_position.reserve(3 * n, 0, s);
+    static_assert(sizeof(Vec3f) == 3 * sizeof(float), "positions are copied as xyz triples");
+    // Pageable sources: the copies are staged before cudaMemcpyAsync returns.
+    RW_CUDA_CHECK(cudaMemcpyAsync(m_move_index.get(), index.data(), n * sizeof(std::uint32_t),
+                                  cudaMemcpyHostToDevice, s));
+    RW_CUDA_CHECK(cudaMemcpyAsync(m_move_position.get(), position.data(), n * sizeof(Vec3f),
+                                  cudaMemcpyHostToDevice, s));
+    gpu::scatter_positions(fields(m_state), m_move_index.get(), m_move_position.get(), n, s);
+  }
+
   std::size_t prune(const PruneCriteria& c, double time) override {
     if (m_n == 0) return 0;
     cudaStream_t s = m_compute.get();
@@ -409,6 +425,8 @@ class CudaParticleEngine final : public ParticleEngine {
   std::array<DeviceArray<float>, 9> m_ext_grad, m_grad;
   std::array<DeviceArray<float>, 3> m_omega;
   DeviceArray<unsigned> m_omega_max;
+  DeviceArray<std::uint32_t> m_move_index;
+  DeviceArray<float> m_move_position;  // xyz triples
   std::array<DeviceArray<float>, 3> m_points;
   std::array<DeviceArray<float>, 12> m_point_out;
   PinnedArray<float> m_point_stage, m_result_stage;

@@ -90,6 +90,14 @@ __global__ void relax_kernel(Fields7 y, Ptr3 omega, float factor, const unsigned
   y.f[5][p] = r.z;
 }
 
+__global__ void scatter_kernel(Fields7 y, const std::uint32_t* index, const float* position,
+                               std::size_t n) {
+  const std::size_t k = std::size_t(blockIdx.x) * blockDim.x + threadIdx.x;
+  if (k >= n) return;
+  const std::uint32_t i = index[k];
+  for (int c = 0; c < 3; ++c) y.f[c][i] = position[3 * k + c];
+}
+
 __global__ void prune_flags_kernel(PruneArrays in, std::size_t n, PruneCriteria c, double time,
                                    std::uint8_t* keep) {
   const std::size_t i = std::size_t(blockIdx.x) * blockDim.x + threadIdx.x;
@@ -249,6 +257,13 @@ void relax_strengths(const Fields7& y, const float* const omega[3], float factor
   if (n == 0) return;
   Ptr3 w{{omega[0], omega[1], omega[2]}};
   relax_kernel<<<blocks_for(n), kBlock, 0, stream>>>(y, w, factor, max_bits, n);
+  RW_CUDA_CHECK_LAUNCH();
+}
+
+void scatter_positions(const Fields7& y, const std::uint32_t* index, const float* position,
+                       std::size_t n, cudaStream_t stream) {
+  if (n == 0) return;
+  scatter_kernel<<<blocks_for(n), kBlock, 0, stream>>>(y, index, position, n);
   RW_CUDA_CHECK_LAUNCH();
 }
 

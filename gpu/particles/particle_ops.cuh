@@ -43,6 +43,10 @@ void vorticity_from_gradient(float* const grad[9], float* const omega[3], unsign
 void relax_strengths(const Fields7& y, const float* const omega[3], float factor,
                      const unsigned* max_bits, std::size_t n, cudaStream_t stream);
 
+// y.x/y/z[index[k]] = position[3 k .. 3 k + 2] for k < n.
+void scatter_positions(const Fields7& y, const std::uint32_t* index, const float* position,
+                       std::size_t n, cudaStream_t stream);
+
 // Removes particles meeting the criteria from the nine arrays (7 float fields, tag, birth time)
 // by stream compaction (cub::DeviceSelect::Flagged) into the scratch arrays, which the caller then
 // swaps with the state. Returns the number kept (synchronises the stream).

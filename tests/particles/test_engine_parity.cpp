@@ -273,6 +273,36 @@ TEST_P(EngineParity, AppendRawMatchesHostAppend) {
   e->step(0.01, 0.0, {});
 }
 
+// move() sets exactly the positions it is given and leaves every other field and particle as it
+// was; bad arguments are InputErrors.
+TEST_P(EngineParity, MoveSetsOnlyTheGivenPositions) {
+  std::mt19937 rng(9);
+  const ParticleArrays a = random_cloud(rng, 50, 0.1, 0.2);
+  auto e = make();
+  e->append(a.view());
+  const std::vector<std::uint32_t> index = {3, 17, 49};
+  const std::vector<Vec3f> to = {{1.0f, 2.0f, 3.0f}, {-1.0f, 0.5f, 0.25f}, {0.0f, 0.0f, 7.0f}};
+  e->move(index, to);
+  ParticleArrays out;
+  e->download(out);
+  ASSERT_EQ(out.size(), a.size());
+  for (std::size_t i = 0, m = 0; i < a.size(); ++i) {
+    const bool moved = m < index.size() && index[m] == i;
+    const Vec3f x = moved ? to[m++] : Vec3f{a.x[i], a.y[i], a.z[i]};
+    EXPECT_EQ(out.x[i], x.x) << i;
+    EXPECT_EQ(out.y[i], x.y) << i;
+    EXPECT_EQ(out.z[i], x.z) << i;
+    EXPECT_EQ(out.alpha_x[i], a.alpha_x[i]) << i;
+    EXPECT_EQ(out.sigma[i], a.sigma[i]) << i;
+    EXPECT_EQ(out.tag[i], a.tag[i]) << i;
+  }
+  const std::vector<std::uint32_t> beyond = {50};
+  EXPECT_THROW(e->move(beyond, std::vector<Vec3f>{{0.0f, 0.0f, 0.0f}}), InputError);
+  EXPECT_THROW(e->move(index, std::span<const Vec3f>(to).subspan(0, 2)), InputError);
+  const std::vector<Vec3f> nan = {{0.0f, std::nanf(""), 0.0f}};
+  EXPECT_THROW(e->move(std::vector<std::uint32_t>{0}, nan), InputError);
+}
+
 // A particle carried past the distance bound stops the run, and the message says where and when.
 TEST_P(EngineParity, DistanceBoundIsADivergenceError) {
   ParticleOptions o;
