@@ -31,10 +31,23 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   }
   m_converged = false;
   if (m_have_previous) {
-    // Broyden's "good" update: the secant condition J dx = df along the last step only.
+    // Broyden's "good" update: the secant condition J dx = df along the last step only, damped
+    // after Powell (1970) so that the determinant keeps its sign and shrinks by at most
+    // kPowellSigma. A revolution's response carries the wake's scatter; a secant across a short
+    // step then reads that scatter as slope, and an undamped update can turn the Jacobian
+    // singular or reverse the sign of d(thrust)/d(collective), after which the Newton steps run
+    // away from trim. det(J + theta u dx^T / |dx|^2) = det(J) (1 + theta gamma), with
+    // u = df - J dx and gamma = dx^T J^-1 u / |dx|^2.
+    constexpr double kPowellSigma = 0.1;
     const Eigen::Vector3d dx = x - m_prev_x, df = f - m_prev_f;
     const double dx2 = dx.squaredNorm();
-    if (dx2 > 1e-16) m_jacobian += ((df - m_jacobian * dx) * dx.transpose()) / dx2;
+    if (dx2 > 1e-16) {
+      const Eigen::Vector3d u = df - m_jacobian * dx;
+      const double gamma = dx.dot(m_jacobian.fullPivLu().solve(u)) / dx2;
+      const double theta = 1.0 + gamma >= kPowellSigma ? 1.0 : (1.0 - kPowellSigma) / -gamma;
+      m_jacobian += theta * (u * dx.transpose()) / dx2;
+      m_last_damping = theta;
+    }
   }
   m_prev_x = x;
   m_prev_f = f;

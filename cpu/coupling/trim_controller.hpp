@@ -4,9 +4,9 @@
 // Each evaluation of the rotor is expensive (at least one revolution of the coupled solution), so
 // the controller is a damped Newton iteration whose Jacobian starts from an estimate (finite
 // differences or a blade-element model) and is refined by Broyden's rank-one update after every
-// revolution: no extra evaluations are spent on the Jacobian once trim is under way.
+// revolution: no extra evaluations are spent on the Jacobian once trim is under way. The update is
+// damped after Powell so that noise in one revolution cannot make the Jacobian singular.
 #include <Eigen/Dense>
-
 #include <vector>
 
 namespace rw::coupling {
@@ -43,6 +43,9 @@ class TrimController {
   bool converged() const { return m_converged; }
   const TrimControls& controls() const { return m_controls; }
   const std::vector<TrimRecord>& history() const { return m_history; }
+  const Eigen::Matrix3d& jacobian() const { return m_jacobian; }
+  // Fraction of the last Broyden correction applied (1: all of it; less: Powell's damping).
+  double last_damping() const { return m_last_damping; }
   // max(|dT| / T*, |dMx| / scale, |dMy| / scale) / tolerance: below 1 means trimmed.
   double scaled_residual(const RotorResponse& r) const;
 
@@ -53,6 +56,7 @@ class TrimController {
   double m_tolerance, m_moment_scale, m_max_step;
   bool m_converged = false;
   bool m_have_previous = false;
+  double m_last_damping = 1.0;
   Eigen::Vector3d m_prev_x, m_prev_f;
   std::vector<TrimRecord> m_history;
 };

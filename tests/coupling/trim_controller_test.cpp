@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace rw::coupling {
 namespace {
@@ -12,9 +13,10 @@ namespace {
 // phase lag (the flap response of a stiff blade lags the pitch input by less than 90 deg).
 RotorResponse model(const TrimControls& c) {
   const double lag = 0.35;  // rad
-  const double t = 6.0e4 * c.collective + 4.0e5 * c.collective * c.collective - 8.0e3 * c.cyclic_sin;
-  const double roll = 9.0e3 * (std::cos(lag) * c.cyclic_sin + std::sin(lag) * c.cyclic_cos) +
-                      1.5e3 * c.collective;
+  const double t =
+      6.0e4 * c.collective + 4.0e5 * c.collective * c.collective - 8.0e3 * c.cyclic_sin;
+  const double roll =
+      9.0e3 * (std::cos(lag) * c.cyclic_sin + std::sin(lag) * c.cyclic_cos) + 1.5e3 * c.collective;
   const double pitch = 9.0e3 * (std::cos(lag) * c.cyclic_cos - std::sin(lag) * c.cyclic_sin) +
                        2.0e4 * c.cyclic_cos * c.cyclic_cos;
   return {t, roll, pitch};
@@ -48,6 +50,34 @@ TEST(TrimController, StepsAreLimited) {
   TrimController trim({3300.0, 0.0, 0.0}, {}, j, 1e-3, 6600.0, 0.01);
   const TrimControls next = trim.update({0.0, 0.0, 0.0});
   EXPECT_NEAR(std::abs(next.collective), 0.01, 1e-12);
+}
+
+// One revolution's scatter read as slope: the rotor is flown 2 deg more collective, but the wake
+// makes that revolution's thrust come out 500 N below the last. The plain secant would give
+// d(thrust)/d(collective) < 0 and flip the sign of det J; Powell's damping keeps
+// det J_new >= 0.1 det J_old (the bound kPowellSigma) and applies only part of the correction.
+// Exact responses need no damping.
+TEST(TrimController, NoisyRevolutionCannotFlipTheJacobian) {
+  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
+  j0(0, 0) = 6.0e4;
+  j0(1, 2) = 9.0e3;
+  j0(2, 1) = 9.0e3;
+  TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, j0, 1e-3, 6600.0);
+  const RotorResponse first = model(trim.controls());
+  const TrimControls next = trim.update(first);
+  const double det0 = trim.jacobian().determinant();
+  RotorResponse noisy = model(next);
+  noisy.thrust = first.thrust - 500.0;
+  trim.update(noisy);
+  const double det1 = trim.jacobian().determinant();
+  std::printf("[ info ] det J: %.4g -> %.4g, damping %.3f\n", det0, det1, trim.last_damping());
+  EXPECT_LT(trim.last_damping(), 1.0);
+  EXPECT_GE(det1 / det0, 0.1 - 1e-9);
+
+  TrimController exact({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, j0, 1e-3, 6600.0);
+  TrimControls c = exact.update(model(exact.controls()));
+  exact.update(model(c));
+  EXPECT_EQ(exact.last_damping(), 1.0);
 }
 
 }  // namespace
