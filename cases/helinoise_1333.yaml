@@ -39,10 +39,19 @@ operating:
   flight_path_angle: -6.0
   density: 1.225
   speed_of_sound: 340.3
+  # The paper lists no controls for 1333. The HELINOISE BVI descent is the condition HART I and II
+  # repeated on this rotor (mu 0.15, 6 deg descent, C_T = 0.0044: 3300 N here), so the case is
+  # trimmed to it. Start: the HART II BL controls, whose collective (3.8 deg) is referred to zero
+  # twist at 0.75 R; this blade's twist is zero at the root and -4.24 deg at 0.75 R, so the same
+  # pitch there needs 3.8 + 4.24 = 8.0 deg at the root (3.8 deg flew 914 N).
   pitch:
-    collective: 3.8
+    collective: 8.0
     cyclic_cos: 1.92
     cyclic_sin: -1.34
+  trim:
+    thrust: 3300
+    roll_moment: 0
+    pitch_moment: 0
 discretisation:
   chordwise_panels: 10
   spanwise_panels: 30

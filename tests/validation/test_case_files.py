@@ -149,6 +149,16 @@ class Helinoise1333(unittest.TestCase):
         self.assertEqual(self.c["discretisation"]["azimuth_step"], 4.0)
         self.assertTrue(self.c["elastic"])
 
+    def test_trimmed_to_the_helinoise_descent_thrust(self):
+        op = self.c["operating"]
+        area = math.pi * self.c["rotor"]["radius"] ** 2
+        ct = op["trim"]["thrust"] / (op["density"] * area * (omega_of(op) * 2.0) ** 2)
+        self.assertAlmostEqual(ct, 0.0044, delta=1e-4)
+        # The HART II collective at 0.75 R, moved to this blade's root-referenced twist.
+        s, tw = self.c["rotor"]["stations"]["r"], self.c["rotor"]["stations"]["twist"]
+        twist_75 = tw[0] + (tw[-1] - tw[0]) * (1.5 - s[0]) / (s[-1] - s[0])
+        self.assertAlmostEqual(op["pitch"]["collective"] + twist_75, 3.8, delta=0.05)
+
 
 class Uh1hForward(unittest.TestCase):
     def setUp(self):
