@@ -114,7 +114,8 @@ void AeroelasticSolver::advance() {
     }
     m_aero->set_prescribed_transport(inflow);
   }
-  // The beams advance on the host while the wake convects (on the GPU: see start_advance).
+  // The beams advance on the host while the wake convects (on the GPU: see start_advance), and
+  // so does the next step's matrix.
   m_aero->start_advance();
   m_last_thrust = m_aero->rotor_loads().thrust;
   const auto beam_start = std::chrono::steady_clock::now();
@@ -128,6 +129,11 @@ void AeroelasticSolver::advance() {
       add_lag_damping(b, m_applied[b]);
       beam_step(b, m_applied[b], m_frames.beam_angle(panel_pitch(b, t + m_dt)));
     }
+    m_beam_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - beam_start).count();
+    // The next step's mesh and matrix need only the beams: made while the wake still convects.
+    update_deflections(t + m_dt);
+    m_aero->prepare_next_step();
   } catch (...) {
     // The wake step may still run on its worker: let it end before anyone reads the wake.
     try {
@@ -136,9 +142,7 @@ void AeroelasticSolver::advance() {
     }
     throw;
   }
-  m_beam_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - beam_start).count();
   m_aero->finish_advance();
-  update_deflections(t + m_dt);
   if (!free_wake_active(n) && m_aero->wake()->count() > 0) {
     particles::PruneCriteria pc;
     // Within one radius of the disc edge (see the header).

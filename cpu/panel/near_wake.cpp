@@ -17,10 +17,17 @@ NearWake::NearWake(int blades, int ns, double length_factor, double core_factor,
       m_pending(blades, std::vector<Pending>(ns)) {}
 
 void NearWake::place_strip(int b, const SurfacePanels& s, const Vec3& free_stream, double dt) {
+  m_end[b] = placed_strip(s, free_stream, dt);
+}
+
+std::vector<Vec3> NearWake::placed_strip(const SurfacePanels& s, const Vec3& free_stream,
+                                         double dt) const {
+  std::vector<Vec3> end(m_ns + 1);
   for (int j = 0; j <= m_ns; ++j) {
     const double speed = norm(free_stream - s.te_vel[j]);
-    m_end[b][j] = s.te[j] + s.te_dir[j] * (m_length_factor * speed * dt);
+    end[j] = s.te[j] + s.te_dir[j] * (m_length_factor * speed * dt);
   }
+  return end;
 }
 
 void NearWake::place_straight(int b, const SurfacePanels& s, const Vec3& direction, double length) {

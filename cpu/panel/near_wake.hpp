@@ -55,6 +55,8 @@ class NearWake {
 
   // Far edge of the strip for the surface at the current time, from its trailing edge.
   void place_strip(int blade, const SurfacePanels& s, const Vec3& free_stream, double dt);
+  // The far edge place_strip() would set, without setting it.
+  std::vector<Vec3> placed_strip(const SurfacePanels& s, const Vec3& free_stream, double dt) const;
   // Steady (frozen) wake: a straight strip of the given length along a fixed direction.
   void place_straight(int blade, const SurfacePanels& s, const Vec3& direction, double length);
   const std::vector<Vec3>& strip_end(int blade) const { return m_end[blade]; }

@@ -105,6 +105,7 @@ void RotorSolver::set_deflections(int blade, std::span<const StationDeflection> 
     throw Error("set_deflections: expected one deflection per spanwise node (" +
                 std::to_string(m_geometry.spanwise_panels() + 1) + ")");
   m_deflections.at(blade).assign(d.begin(), d.end());
+  m_next.ready = false;
 }
 
 std::span<const double> RotorSolver::gamma(int blade) const {
@@ -112,42 +113,61 @@ std::span<const double> RotorSolver::gamma(int blade) const {
   return {m_gamma.data() + static_cast<std::size_t>(blade) * np, static_cast<std::size_t>(np)};
 }
 
-void RotorSolver::place_surfaces(double t) {
+void RotorSolver::place_surfaces(double t, std::vector<SurfacePanels>& surface,
+                                 std::vector<double>& signature) const {
   // Blade frame -> hub frame; body velocity = rotation + (pitch rate, elastic) motion in B.
   const Vec3 omega = m_kinematics.omega_vector();
-  m_signature.clear();
+  signature.clear();
+  surface.resize(blades());
   std::vector<Vec3> xb, vb;
   for (int b = 0; b < blades(); ++b) {
     const double psi = m_kinematics.azimuth(b, t);
-    m_geometry.build(m_kinematics.pitch(psi, t), m_kinematics.pitch_rate(psi, t), m_deflections[b], xb,
-                     vb);
+    m_geometry.build(m_kinematics.pitch(psi, t), m_kinematics.pitch_rate(psi, t), m_deflections[b],
+                     xb, vb);
     std::vector<Vec3> xh(xb.size()), vh(xb.size());
     for (std::size_t k = 0; k < xb.size(); ++k) {
       xh[k] = m_kinematics.to_hub(xb[k], psi);
       vh[k] = m_kinematics.to_hub(vb[k], psi) + cross(omega, xh[k]);
-      m_signature.insert(m_signature.end(), {xb[k].x, xb[k].y, xb[k].z});
+      signature.insert(signature.end(), {xb[k].x, xb[k].y, xb[k].z});
     }
     build_surface_panels(xh, vh, m_geometry.chordwise_panels(), m_geometry.spanwise_panels(),
-                         m_geometry.sense(), m_surface[b]);
+                         m_geometry.sense(), surface[b]);
   }
 }
 
-void RotorSolver::ensure_factorised() {
+void RotorSolver::ensure_factorised(const std::vector<SurfacePanels>& surface,
+                                    const std::vector<std::vector<Vec3>>& strip_end,
+                                    const std::vector<double>& geometry_signature) {
   // The strip far edges enter the matrix: add their offsets from the trailing edge, measured in
   // the blade frame (lengths and the chordwise direction), to the signature.
-  for (int b = 0; b < blades(); ++b) {
-    const auto& e = m_near.strip_end(b);
-    for (std::size_t j = 0; j < e.size(); ++j)
-      m_signature.push_back(norm(e[j] - m_surface[b].te[j]));
-  }
-  bool same = m_system.ready() && m_signature.size() == m_factored_signature.size();
+  std::vector<double> signature = geometry_signature;
+  for (int b = 0; b < blades(); ++b)
+    for (std::size_t j = 0; j < strip_end[b].size(); ++j)
+      signature.push_back(norm(strip_end[b][j] - surface[b].te[j]));
+  bool same = m_system.ready() && signature.size() == m_factored_signature.size();
   const double tol = 1e-12 * std::max(m_case.rotor.radius, 1.0);
-  for (std::size_t k = 0; same && k < m_signature.size(); ++k)
-    same = std::abs(m_signature[k] - m_factored_signature[k]) <= tol;
+  for (std::size_t k = 0; same && k < signature.size(); ++k)
+    same = std::abs(signature[k] - m_factored_signature[k]) <= tol;
   if (same) return;
-  m_system.assemble(*m_kernels, m_surface, m_near.strip_ends(),
-                    m_options.lattice_core * m_case.rotor.radius);
-  m_factored_signature = m_signature;
+  m_system.assemble(*m_kernels, surface, strip_end, m_options.lattice_core * m_case.rotor.radius);
+  m_factored_signature = std::move(signature);
+}
+
+void RotorSolver::prepare_next_step() {
+  const double t = m_started ? m_load_time + m_dt : m_time;
+  auto clock = std::chrono::steady_clock::now();
+  place_surfaces(t, m_next.surface, m_next.signature);
+  const Vec3 u_inf = m_kinematics.free_stream();
+  std::vector<std::vector<Vec3>> ends(blades());
+  for (int b = 0; b < blades(); ++b) ends[b] = m_near.placed_strip(m_next.surface[b], u_inf, m_dt);
+  auto now = std::chrono::steady_clock::now();
+  m_timings.geometry += std::chrono::duration<double>(now - clock).count();
+  clock = now;
+  ensure_factorised(m_next.surface, ends, m_next.signature);
+  m_timings.influence +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+  m_next.time = t;
+  m_next.ready = true;
 }
 
 std::vector<Vec3> RotorSolver::collocation_points() const {
@@ -188,7 +208,8 @@ void RotorSolver::compute_loads(const std::vector<Vec3>& wake_velocity,
 
 void RotorSolver::solve_steady(double wake_length_m) {
   const Vec3 u_inf = m_kinematics.free_stream();
-  place_surfaces(m_time);
+  m_next.ready = false;
+  place_surfaces(m_time, m_surface, m_signature);
   for (int b = 0; b < blades(); ++b) {
     const SurfacePanels& s = m_surface[b];
     // Straight wake along the mean relative flow at the trailing edge (K&P sec. 12.3).
@@ -196,7 +217,7 @@ void RotorSolver::solve_steady(double wake_length_m) {
     for (const Vec3& v : s.te_vel) rel += u_inf - v;
     m_near.place_straight(b, s, rel, wake_length_m);
   }
-  ensure_factorised();
+  ensure_factorised(m_surface, m_near.strip_ends(), m_signature);
   const std::vector<Vec3> pts = collocation_points();
   std::vector<double> rhs(pts.size());
   std::size_t off = 0;
@@ -215,6 +236,7 @@ void RotorSolver::solve_steady(double wake_length_m) {
 namespace rw::panel {
 
 void RotorSolver::set_pitch(const PitchControl& pitch) {
+  m_next.ready = false;
   m_case.operating.pitch = pitch;
   m_kinematics = RotorKinematics(m_case, m_options.initial_azimuth);
 }

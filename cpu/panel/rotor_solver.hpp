@@ -103,10 +103,16 @@ class RotorSolver {
   // start_advance() the loads, surfaces and pressures of the step are final; the wake step runs
   // on a worker thread when the engine is on the GPU (inline on the CPU backend, whose OpenMP
   // team would only compete with the host work). Until finish_advance() the caller must not touch
-  // wake(), set_deflections() or time(); finish_advance() rethrows what the wake step threw.
+  // wake() or time(); finish_advance() rethrows what the wake step threw.
   void start_advance();
   void finish_advance();
   bool wake_step_in_flight() const { return m_wake_step.valid(); }
+  // The next step's blade placement and its assembled and factored matrix, made while the wake
+  // step of this one may still run (it reads neither): call between start_advance() and
+  // finish_advance(), after set_deflections() for the next step. The next start_advance() takes
+  // them instead of making them, to the same bits; set_pitch(), set_deflections() and
+  // drop_factorisation() discard them.
+  void prepare_next_step();
   // Steady solution with a frozen straight wake along the relative free stream at the trailing
   // edge (vortex-lattice limit, K&P sec. 12.3), for fixed wings (omega = 0); no particles.
   void solve_steady(double wake_length_m);
@@ -124,7 +130,10 @@ class RotorSolver {
   long solver_iterations() const { return m_system.iterations(); }
   // The next step factors its system afresh, as a solver restored from a checkpoint does: a
   // checkpointed run then continues bitwise like its restart.
-  void drop_factorisation() { m_system.drop(); }
+  void drop_factorisation() {
+    m_system.drop();
+    m_next.ready = false;
+  }
   const StepTimings& timings() const { return m_timings; }
   double azimuth(int blade) const { return m_kinematics.azimuth(blade, m_load_time); }
 
@@ -141,8 +150,13 @@ class RotorSolver {
 
  private:
   class Field;
-  void place_surfaces(double t);
-  void ensure_factorised();
+  void place_surfaces(double t, std::vector<SurfacePanels>& surface,
+                      std::vector<double>& signature) const;
+  // Assembles and factors the system for these surfaces and strip ends unless the factored one
+  // has the same rotating-frame geometry.
+  void ensure_factorised(const std::vector<SurfacePanels>& surface,
+                         const std::vector<std::vector<Vec3>>& strip_end,
+                         const std::vector<double>& geometry_signature);
   void compute_loads(const std::vector<Vec3>& wake_velocity, const std::vector<double>& dgdt);
   std::vector<Vec3> collocation_points() const;
   // transport: the velocity added to the field (free stream, and the inflow of a prescribed wake).
@@ -161,6 +175,12 @@ class RotorSolver {
   std::vector<std::vector<StationDeflection>> m_deflections;
   std::vector<SurfacePanels> m_surface;
   std::vector<double> m_signature, m_factored_signature;  // rotating-frame geometry
+  struct NextStep {
+    std::vector<SurfacePanels> surface;
+    std::vector<double> signature;
+    double time = 0.0;
+    bool ready = false;
+  } m_next;  // prepare_next_step()
   std::vector<double> m_gamma, m_gamma_prev;
   // max |alpha| of all particles released so far (m^3/s): the reference of the stretching guard.
   // Not part of the saved state: after a restart it is rebuilt from the releases that follow.

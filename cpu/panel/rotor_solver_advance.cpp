@@ -45,7 +45,14 @@ void RotorSolver::start_advance() {
   auto clock = Clock::now();
   const double t = m_time;
   const Vec3 u_inf = m_kinematics.free_stream();
-  place_surfaces(t);
+  const bool prepared = m_next.ready && m_next.time == t;
+  if (prepared) {
+    m_surface.swap(m_next.surface);
+    m_signature.swap(m_next.signature);
+  } else {
+    place_surfaces(t, m_surface, m_signature);
+  }
+  m_next.ready = false;
   for (int b = 0; b < blades(); ++b) m_near.place_strip(b, m_surface[b], u_inf, m_dt);
 
   // Release the near wake of the previous step into particles (strip strengths of t^{n-1}).
@@ -70,7 +77,7 @@ void RotorSolver::start_advance() {
     if (batch.size() > 0) m_engine->append(batch.view());
   }
   m_timings.geometry += seconds_since(clock);
-  ensure_factorised();
+  ensure_factorised(m_surface, m_near.strip_ends(), m_signature);  // made already when prepared
   m_timings.influence += seconds_since(clock);
 
   // Wake-induced velocity at the collocation points: particles plus pending lines.

@@ -75,7 +75,8 @@ TEST(BackendParity, HoverThrustCoefficient) {
 
 // The wake step of the CUDA backend runs on a worker thread between start_advance() and
 // finish_advance() while the host reads the step's loads (what the coupled solver does with the
-// beams): the result must not depend on it. Same kernels in the same order on the device, so the
+// beams) and makes the next step's matrix: the result must not depend on it. Same kernels in the
+// same order on the device, so the
 // CT history agrees to round-off of the final sum (1e-12 relative; it is bitwise here in practice).
 TEST(BackendParity, SplitStepWithHostWorkMatchesAdvance) {
   if (!have_device()) GTEST_SKIP() << "no CUDA device: " << cuda_device_info().error;
@@ -88,6 +89,7 @@ TEST(BackendParity, SplitStepWithHostWorkMatchesAdvance) {
     for (const SectionLoad& q : split.section_loads(0)) lift += q.dL_dr * q.width;
     EXPECT_TRUE(std::isfinite(lift));
     EXPECT_EQ(split.wake_step_in_flight(), step > 0) << "step " << step;
+    split.prepare_next_step();  // the next matrix on the GPU while the wake step runs there
     split.finish_advance();
     ASSERT_NEAR(split.rotor_loads().ct, plain.rotor_loads().ct,
                 1e-12 * std::abs(plain.rotor_loads().ct))

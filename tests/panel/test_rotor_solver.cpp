@@ -104,6 +104,37 @@ TEST(RotorSolver, BlockPreconditionedGmresMatchesFactoringEveryStep) {
 // the particle step can integrate for the blade's strongest circulation: the newest particles then
 // sit on that floor (stable_core of the trailing-edge strengths they were released with, FP32
 // cores: 1e-6 relative) and none below it.
+// The next step's mesh and matrix made ahead (prepare_next_step, while the wake step would run)
+// give the same bits as making them at the step: the same arithmetic in another order of calls.
+// A pitch change after the preparation discards it: that step flies the new pitch, as the
+// unprepared solver does. Forward flight with cyclic pitch, so every step has a new matrix.
+TEST(RotorSolver, PreparedNextStepIsTheStepItself) {
+  Case c = testing::caradonna_tung(8.0, 3, 8, 5.0, 1.0);
+  c.operating.free_stream = 0.15 * c.operating.omega * c.rotor.radius;
+  c.operating.shaft_angle = -5.0 * deg;
+  c.operating.pitch.cyclic_sin = -2.0 * deg;
+  RotorSolver ahead(c, Backend::cpu), plain(c, Backend::cpu);
+  PitchControl changed = c.operating.pitch;
+  changed.collective += 0.5 * deg;
+  for (int k = 0; k < 24; ++k) {
+    ahead.start_advance();
+    ahead.prepare_next_step();
+    ahead.finish_advance();
+    plain.advance();
+    if (k == 11) {
+      ahead.set_pitch(changed);
+      plain.set_pitch(changed);
+    }
+    for (int b = 0; b < plain.blades(); ++b) {
+      const auto g1 = ahead.gamma(b), g0 = plain.gamma(b);
+      for (std::size_t i = 0; i < g0.size(); ++i) ASSERT_EQ(g1[i], g0[i]) << k << " " << b;
+    }
+  }
+  EXPECT_EQ(ahead.rotor_loads().thrust, plain.rotor_loads().thrust);
+  // The discarded one, and the one made for a 25th step.
+  EXPECT_EQ(ahead.assemblies(), plain.assemblies() + 2);
+}
+
 TEST(RotorSolver, ReleasedCoresAreNoSmallerThanTheStepCanIntegrate) {
   const Case c = testing::caradonna_tung(8.0, 3, 12, 2.0, 1.0);
   RotorSolver s(c, Backend::cpu);
