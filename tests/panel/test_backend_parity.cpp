@@ -76,8 +76,8 @@ TEST(BackendParity, HoverThrustCoefficient) {
 // The wake step of the CUDA backend runs on a worker thread between start_advance() and
 // finish_advance() while the host reads the step's loads (what the coupled solver does with the
 // beams) and makes the next step's matrix: the result must not depend on it. Same kernels in the
-// same order on the device, so the
-// CT history agrees to round-off of the final sum (1e-12 relative; it is bitwise here in practice).
+// same order on the device, so the CT history agrees to round-off of the final sum (1e-12
+// relative; it is bitwise here in practice).
 TEST(BackendParity, SplitStepWithHostWorkMatchesAdvance) {
   if (!have_device()) GTEST_SKIP() << "no CUDA device: " << cuda_device_info().error;
   const Case c = testing::caradonna_tung(8.0, 4, 12, 10.0, 1.0);
