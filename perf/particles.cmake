@@ -1,8 +1,10 @@
 # Vortex-particle engine benchmarks: pair throughput versus N for the OpenMP backend and (in CUDA
 # builds) the CUDA kernels, each beside the FP32 FMA peak measured in the same process; full
-# right-hand side and transfer times of the CUDA engine. Usage and results: perf/README.md.
+# right-hand side and transfer times of the CUDA engine; the relaxation's cost in a step. Usage and
+# results: perf/README.md.
 set(bench_particles_sources
   ${CMAKE_CURRENT_LIST_DIR}/particles/bench_cpu_pairs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/particles/bench_relaxation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particles/cpu_fma_peak.cpp)
 if(RW_HAVE_CUDA)
   list(APPEND bench_particles_sources
