@@ -38,11 +38,19 @@ TrimControls TrimController::update(const RotorResponse& measured) {
     // singular or reverse the sign of d(thrust)/d(collective), after which the Newton steps run
     // away from trim. det(J + theta u dx^T / |dx|^2) = det(J) (1 + theta gamma), with
     // u = df - J dx and gamma = dx^T J^-1 u / |dx|^2.
+    // A response the step moved by less than the trim tolerance (what a revolution's scatter is
+    // judged against) keeps its row: its secant would be mostly that scatter. Near trim the
+    // steps are small, and the moments' rows would otherwise take the wake's noise as slope.
     constexpr double kPowellSigma = 0.1;
     const Eigen::Vector3d dx = x - m_prev_x, df = f - m_prev_f;
     const double dx2 = dx.squaredNorm();
     if (dx2 > 1e-16) {
-      const Eigen::Vector3d u = df - m_jacobian * dx;
+      const Eigen::Vector3d predicted = m_jacobian * dx;
+      const Eigen::Vector3d scatter =
+          m_tolerance * Eigen::Vector3d(std::abs(m_target[0]), m_moment_scale, m_moment_scale);
+      Eigen::Vector3d u = df - predicted;
+      for (int i = 0; i < 3; ++i)
+        if (std::max(std::abs(df[i]), std::abs(predicted[i])) <= scatter[i]) u[i] = 0.0;
       const double gamma = dx.dot(m_jacobian.fullPivLu().solve(u)) / dx2;
       const double theta = 1.0 + gamma >= kPowellSigma ? 1.0 : (1.0 - kPowellSigma) / -gamma;
       m_jacobian += theta * (u * dx.transpose()) / dx2;

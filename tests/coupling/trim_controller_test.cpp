@@ -80,5 +80,29 @@ TEST(TrimController, NoisyRevolutionCannotFlipTheJacobian) {
   EXPECT_EQ(exact.last_damping(), 1.0);
 }
 
+// Near trim the steps are small: here -0.03 deg collective and 0.06 / -0.02 deg cyclic (steps
+// limited to 0.06 deg). The thrust moves by 55 N, more than the 33 N tolerance of 3300 N; the
+// moments by 25 N m, less than their 66 N m, and that is a revolution's scatter, which must not
+// become their slope: their rows of J stay, the thrust row takes the secant.
+TEST(TrimController, StepWithinTheScatterLeavesThoseRows) {
+  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
+  j0(0, 0) = 6.0e4;
+  j0(1, 2) = 9.0e3;
+  j0(2, 1) = 9.0e3;
+  const double deg = 0.017453292519943295;
+  TrimController trim({3300.0, 0.0, 0.0}, {3.4 * deg, 1.8 * deg, -1.4 * deg}, j0, 1e-2, 6600.0,
+                      0.06 * deg);
+  RotorResponse first{3400.0, 10.0, -30.0};
+  trim.update(first);  // steps at most 0.06 deg
+  const Eigen::Matrix3d before = trim.jacobian();
+  RotorResponse second{3345.0, 35.0, -55.0};  // thrust still 1.4 tolerances off; moments: scatter
+  trim.update(second);
+  const Eigen::Matrix3d after = trim.jacobian();
+  std::printf("[ info ] dT/dtheta0 %.4g -> %.4g N/rad; moment rows changed by %.3g\n", before(0, 0),
+              after(0, 0), (after.bottomRows(2) - before.bottomRows(2)).norm());
+  EXPECT_EQ(after.bottomRows(2), before.bottomRows(2));
+  EXPECT_NE(after.row(0), before.row(0));
+}
+
 }  // namespace
 }  // namespace rw::coupling
