@@ -145,11 +145,11 @@ struct WakeModel {
   // feels the merged far wake to O(theta^2); 0 = never merge.
   double merge_theta = 0.0;
   // Pedrizzetti relaxation of the strengths towards their field's vorticity after every step
-  // (cpu/particles/vorticity_relaxation.hpp), factor in [0, 1]; 0 = off. One velocity-gradient
-  // pass of the particles per step.
+  // (common/particle_relaxation.hpp), factor in [0, 1]; 0 = off. Done inside the particle step,
+  // whose last stage then sums the full velocity gradient instead of the stretching.
   double relaxation = 0.0;
   // Relax only every this many steps, by 1 - (1 - relaxation)^k: the same damping per unit time
-  // (the field's vorticity changes little over a few small steps) for k times fewer passes.
+  // (the field's vorticity changes little over a few small steps), k times fewer gradient stages.
   int relaxation_every_steps = 1;
   double prune_age = 0.0;              // s, 0 = never
   double prune_radius = 0.0;           // m, 0 = never (distance from the hub)

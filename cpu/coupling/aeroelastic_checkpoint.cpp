@@ -9,7 +9,8 @@ namespace rw::coupling {
 namespace {
 
 constexpr int kLoadValues = 12;  // force and moment, dead, components in a, per element
-// Version of the checkpoint's content (2: panel solver state saved directly, no re-seat data).
+// Version of the checkpoint's content (2: panel solver state saved directly, no re-seat data;
+// 3: the prescribed early wake's inflow thrust).
 constexpr int kCheckpointFormat = 3;
 
 void put_particles(Checkpoint& cp, const std::string& key, const particles::ParticleArrays& a) {

@@ -153,23 +153,6 @@ void RotorSolver::ensure_factorised(const std::vector<SurfacePanels>& surface,
   m_factored_signature = std::move(signature);
 }
 
-void RotorSolver::prepare_next_step() {
-  const double t = m_started ? m_load_time + m_dt : m_time;
-  auto clock = std::chrono::steady_clock::now();
-  place_surfaces(t, m_next.surface, m_next.signature);
-  const Vec3 u_inf = m_kinematics.free_stream();
-  std::vector<std::vector<Vec3>> ends(blades());
-  for (int b = 0; b < blades(); ++b) ends[b] = m_near.placed_strip(m_next.surface[b], u_inf, m_dt);
-  auto now = std::chrono::steady_clock::now();
-  m_timings.geometry += std::chrono::duration<double>(now - clock).count();
-  clock = now;
-  ensure_factorised(m_next.surface, ends, m_next.signature);
-  m_timings.influence +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
-  m_next.time = t;
-  m_next.ready = true;
-}
-
 std::vector<Vec3> RotorSolver::collocation_points() const {
   std::vector<Vec3> pts;
   for (const SurfacePanels& s : m_surface) pts.insert(pts.end(), s.colloc.begin(), s.colloc.end());

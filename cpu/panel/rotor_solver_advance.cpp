@@ -169,6 +169,20 @@ void RotorSolver::start_advance() {
     wake_step(t, transport, free_wake);
 }
 
+void RotorSolver::prepare_next_step() {
+  const double t = m_started ? m_load_time + m_dt : m_time;
+  auto clock = Clock::now();
+  place_surfaces(t, m_next.surface, m_next.signature);
+  const Vec3 u_inf = m_kinematics.free_stream();
+  std::vector<std::vector<Vec3>> ends(blades());
+  for (int b = 0; b < blades(); ++b) ends[b] = m_near.placed_strip(m_next.surface[b], u_inf, m_dt);
+  m_timings.geometry += seconds_since(clock);
+  ensure_factorised(m_next.surface, ends, m_next.signature);
+  m_timings.influence += seconds_since(clock);
+  m_next.time = t;
+  m_next.ready = true;
+}
+
 void RotorSolver::set_prescribed_transport(std::optional<Vec3> inflow) {
   if (m_started) throw Error("RotorSolver::set_prescribed_transport: a step is in flight");
   m_prescribed_inflow = inflow;
