@@ -30,3 +30,8 @@ add_test(NAME validation_plot_scripts
          COMMAND ${RW_VALIDATION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_scripts.py)
 set_tests_properties(validation_plot_scripts PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS validation)
+# wake_influence.py against the Biot-Savart velocity of straight particle lines.
+add_test(NAME validation_wake_influence
+         COMMAND ${RW_VALIDATION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_wake_influence.py)
+set_tests_properties(validation_wake_influence PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS validation)
