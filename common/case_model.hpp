@@ -83,7 +83,7 @@ struct TrimTarget {
   double roll_moment = 0.0;   // N m
   double pitch_moment = 0.0;  // N m
   double tolerance = 0.01;    // relative on thrust; moments to tolerance * thrust * radius
-  int max_iterations = 10;    // control updates (revolutions found in trim do not count)
+  int max_iterations = 10;
 };
 
 struct Operating {

@@ -179,10 +179,8 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     torsion0.clear();
 
     const bool ramp_done = s.ramp_factor(step + 1) >= 1.0;
-    // Trim is checked every revolution, also once it has converged: the free wake starting or
-    // developing moves the response with the controls held, and the revolution analysed is to
-    // be the trimmed one.
-    if (trim && ramp_done && trim->steps() < c.operating.trim->max_iterations) {
+    if (trim && ramp_done && !trim->converged() &&
+        static_cast<int>(trim->history().size()) < c.operating.trim->max_iterations) {
       const RotorResponse resp = response_of(mean);
       const TrimControls next = trim->update(resp);
       trim_responses.insert(trim_responses.end(),

@@ -26,17 +26,10 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   const double res = scaled_residual(measured);
   m_history.push_back({int(m_history.size()), m_controls, measured, res});
   if (res < 1.0) {
-    // The trimmed state is where a later secant starts: should the rotor drift out of trim with
-    // the controls held (the free wake developing), the next step's secant must not span that
-    // drift and the step before it.
     m_converged = true;
-    m_prev_x = x;
-    m_prev_f = f;
-    m_have_previous = true;
     return m_controls;
   }
   m_converged = false;
-  ++m_steps;
   if (m_have_previous) {
     // Broyden's "good" update: the secant condition J dx = df along the last step only, damped
     // after Powell (1970) so that the determinant keeps its sign and shrinks by at most

@@ -37,15 +37,12 @@ class TrimController {
   TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
                  double tolerance, double moment_scale, double max_step_rad = 2.0 * 0.0174533);
 
-  // Feeds the response to the current controls; returns the next controls to fly. It may be
-  // called after convergence: a response out of tolerance then steps the controls again.
+  // Feeds the response to the current controls; returns the next controls to fly.
   TrimControls update(const RotorResponse& measured);
 
   bool converged() const { return m_converged; }
   const TrimControls& controls() const { return m_controls; }
   const std::vector<TrimRecord>& history() const { return m_history; }
-  // Updates that changed the controls (history() also holds the responses found in trim).
-  int steps() const { return m_steps; }
   const Eigen::Matrix3d& jacobian() const { return m_jacobian; }
   // Fraction of the last Broyden correction applied (1: all of it; less: Powell's damping).
   double last_damping() const { return m_last_damping; }
@@ -59,7 +56,6 @@ class TrimController {
   double m_tolerance, m_moment_scale, m_max_step;
   bool m_converged = false;
   bool m_have_previous = false;
-  int m_steps = 0;
   double m_last_damping = 1.0;
   Eigen::Vector3d m_prev_x, m_prev_f;
   std::vector<TrimRecord> m_history;

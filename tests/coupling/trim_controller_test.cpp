@@ -104,46 +104,5 @@ TEST(TrimController, StepWithinTheScatterLeavesThoseRows) {
   EXPECT_NE(after.row(0), before.row(0));
 }
 
-// Trimmed in the prescribed wake, the rotor drifts out of trim when the free wake starts (here
-// 200 N of thrust and 150 N m of roll lost with the controls held). The controller steps again
-// from the Jacobian it has. A secant from its last step to the drifted response would read the
-// drift as the slope of that small step: here d(thrust)/d(collective) would turn from 8.9e4 to
-// -9.7e5 N/rad and the roll row would grow a hundredfold. It then trims the drifted rotor, and
-// steps() counts only the updates that moved the controls.
-TEST(TrimController, DriftAfterTrimStepsAgainWithoutASecantAcrossIt) {
-  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
-  j0(0, 0) = 6.0e4;
-  j0(1, 2) = 9.0e3;
-  j0(2, 1) = 9.0e3;
-  const RotorResponse target{3300.0, 0.0, 0.0};
-  TrimController trim(target, {0.05, 0.0, 0.0}, j0, 1e-3, 6600.0);
-  TrimControls c = trim.controls();
-  for (int k = 0; k < 25 && !(k > 0 && trim.converged()); ++k) c = trim.update(model(c));
-  ASSERT_TRUE(trim.converged());
-  const int steps_to_trim = trim.steps();
-  c = trim.update(model(c));  // still trimmed: no step
-  EXPECT_TRUE(trim.converged());
-  EXPECT_EQ(trim.steps(), steps_to_trim);
-  const auto drifted = [](const TrimControls& u) {
-    RotorResponse r = model(u);
-    r.thrust -= 200.0;
-    r.roll_moment -= 150.0;
-    return r;
-  };
-  const Eigen::Matrix3d before = trim.jacobian();
-  c = trim.update(drifted(c));
-  EXPECT_FALSE(trim.converged());
-  EXPECT_EQ(trim.jacobian(), before);
-  EXPECT_EQ(trim.steps(), steps_to_trim + 1);
-  for (int k = 0; k < 25 && !trim.converged(); ++k) c = trim.update(drifted(c));
-  ASSERT_TRUE(trim.converged());
-  const RotorResponse r = drifted(trim.controls());
-  std::printf("[ info ] %d steps to trim, %d more after the drift; dMx/dtheta_1s %.4g N m/rad\n",
-              steps_to_trim, trim.steps() - steps_to_trim, trim.jacobian()(1, 2));
-  EXPECT_LT(std::abs(r.thrust - 3300.0), 3.3);
-  EXPECT_LT(std::abs(r.roll_moment), 6.6);
-  EXPECT_LT(std::abs(trim.jacobian()(1, 2)), 3.0 * 9.0e3);
-}
-
 }  // namespace
 }  // namespace rw::coupling
