@@ -179,6 +179,9 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     torsion0.clear();
 
     const bool ramp_done = s.ramp_factor(step + 1) >= 1.0;
+    // Once trimmed, the controls are held. Trimming on in the free wake fed its scatter from one
+    // revolution to the next (hub moments +-300 N m at 4 deg steps in HART II, against a 66 N m
+    // tolerance) into the controls: three updates took the cyclic from 1.46 to -0.73 deg.
     if (trim && ramp_done && !trim->converged() &&
         static_cast<int>(trim->history().size()) < c.operating.trim->max_iterations) {
       const RotorResponse resp = response_of(mean);
