@@ -184,7 +184,8 @@ void launch_mode(PairMode m, int tpt, const SourcePointers& s, const TargetPoint
 
 }  // namespace
 
-// Two targets a thread for every mode, the gradient's nine sums a target included: on an H100, 28.6 ms instead of 30.9 at 131 072 particles and 114.3 instead of 119.4 at 262 144
+// Two targets a thread for every mode, the gradient's nine sums a target included: on an H100,
+// 28.6 ms instead of 30.9 at 131 072 particles and 114.3 instead of 119.4 at 262 144
 // (BM_CudaPairsGradient, perf/README.md).
 int default_targets_per_thread(PairMode) { return 2; }
 
