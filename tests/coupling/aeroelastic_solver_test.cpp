@@ -77,8 +77,7 @@ TEST(AeroelasticSolver, TrimUpdateKeepsThePanelState) {
   const double psi = up.aero().azimuth(0);
   const double t = up.aero().load_time();
   EXPECT_NEAR(up.aero().kinematics().pitch(psi, t) - ref.aero().kinematics().pitch(psi, t),
-              to_rad(1.0),
-              1e-15);
+              to_rad(1.0), 1e-15);
   // 1 deg more collective: blade element theory gives dT/T ~ dtheta / (theta - phi)_0.75, about
   // 1/5 at an effective angle of 5 deg (measured: 18 %); at least 5 % more shows the new pitch
   // reached the panels at the first step.
@@ -149,6 +148,46 @@ TEST(AeroelasticSolver, LagDampingRatioComesFromTheCase) {
   // Linear to 1 ppm: the defect is the rounding of the differences, eps |load| ~ 1e-14 N/m for
   // loads of order 100 N/m (measured 2e-16 N/m against a damping load of 0.09 N/m).
   EXPECT_LT(worst, 1e-6 * largest);
+}
+
+}  // namespace
+}  // namespace rw::coupling
+
+namespace rw::coupling {
+namespace {
+
+// The velocity the non-penetration condition uses at each collocation point (rotation, pitch and
+// the beam's elastic velocities) is the rate of change of that point's position: compared with
+// the central difference of the positions one step either side, along the panel normal. At 1 deg
+// steps in the load ramp, where the blades flap and twist, the rigid rotation's difference error
+// is (Omega dt)^2 / 6 of 218 m/s, 0.011 m/s, mostly in the rotor plane; measured 0.020 m/s,
+// bound 0.05. Without the beam's velocities the worst is 2.7 m/s, with its angular velocity
+// turned around 0.74 m/s.
+TEST(AeroelasticSolver, CollocationVelocityIsTheRateOfItsPosition) {
+  Case c = quiet_case();
+  c.discretisation.azimuth_step = to_rad(1.0);
+  AeroelasticSolver s(c, Backend::cpu);
+  std::vector<std::vector<Vec3>> x, v, n;
+  for (int k = 0; k < 120; ++k) {
+    s.advance();
+    const panel::SurfacePanels& p = s.aero().surface(0);
+    x.push_back(p.colloc);
+    v.push_back(p.body_vel);
+    n.push_back(p.normal);
+  }
+  const double dt = s.aero().dt();
+  double worst = 0.0, largest_change = 0.0;
+  for (std::size_t k = 1; k + 1 < x.size(); ++k)
+    for (std::size_t i = 0; i < x[k].size(); ++i) {
+      const Vec3 fd = (x[k + 1][i] - x[k - 1][i]) * (0.5 / dt);
+      worst = std::max(worst, std::abs(dot(v[k][i] - fd, n[k][i])));
+      largest_change = std::max(largest_change, std::abs(dot(v[k][i] - v[0][i], n[k][i])));
+    }
+  std::printf(
+      "[ info ] normal velocity against the difference of positions: %.3g m/s worst; "
+      "it changes by up to %.3g m/s over the steps\n",
+      worst, largest_change);
+  EXPECT_LT(worst, 0.05);
 }
 
 }  // namespace
