@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "common/error.hpp"
 #include "common/units.hpp"
@@ -149,12 +152,6 @@ TEST(AeroelasticSolver, LagDampingRatioComesFromTheCase) {
   // loads of order 100 N/m (measured 2e-16 N/m against a damping load of 0.09 N/m).
   EXPECT_LT(worst, 1e-6 * largest);
 }
-
-}  // namespace
-}  // namespace rw::coupling
-
-namespace rw::coupling {
-namespace {
 
 // The velocity the non-penetration condition uses at each collocation point (rotation, pitch and
 // the beam's elastic velocities) is the rate of change of that point's position: compared with
