@@ -47,6 +47,10 @@ struct SectionStructure {
   // Equivalent viscous damping of the lowest lag mode, fraction of critical (the coupled solver's
   // lag damping; real blades carry 0.01-0.03); 0 <= value < 1.
   double lag_damping_ratio = 0.02;
+  // The same for the lowest torsion mode, on the elastic twist rate. Off by default: at 1 deg
+  // steps the HART II blade's torsion mode (near 6/rev) grows without it, at 4 deg the time
+  // scheme's own damping hides that (perf/README.md).
+  double torsion_damping_ratio = 0.0;
 };
 
 struct Rotor {

@@ -148,6 +148,8 @@ void read_structure(MapReader& rotor, Rotor& out) {
   constexpr input::Unit critical{"fraction of critical, 0 <= zeta < 1", 1.0};
   p.lag_damping_ratio =
       s.number("lag_damping_ratio", critical, input::Bound{0.0, 1.0, false, true}, 0.02);
+  p.torsion_damping_ratio =
+      s.number("torsion_damping_ratio", critical, input::Bound{0.0, 1.0, false, true}, 0.0);
   check_stations(s, p.r, out.radius,
                  {{"mass_per_length", p.mass_per_length.size()}, {"i11", p.i11.size()},
                   {"i22", p.i22.size()}, {"i33", p.i33.size()}, {"ea", p.ea.size()},

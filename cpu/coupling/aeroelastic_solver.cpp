@@ -14,7 +14,8 @@ namespace rw::coupling {
 AeroelasticSolver::AeroelasticSolver(const Case& c, Backend backend)
     : m_case(c),
       m_frames{c.rotor.clockwise ? -1 : 1, c.rotor.precone},
-      m_lag_damping(c.rotor.structure ? c.rotor.structure->lag_damping_ratio : 0.0) {
+      m_lag_damping(c.rotor.structure ? c.rotor.structure->lag_damping_ratio : 0.0),
+      m_torsion_damping(c.rotor.structure ? c.rotor.structure->torsion_damping_ratio : 0.0) {
   if (!(c.operating.omega > 0.0) || !(c.discretisation.azimuth_step > 0.0))
     throw InputError("coupled run: needs omega > 0 and an azimuth step > 0");
   m_per_rev = static_cast<int>(std::lround(2.0 * pi / c.discretisation.azimuth_step));
@@ -29,12 +30,14 @@ AeroelasticSolver::AeroelasticSolver(const Case& c, Backend backend)
     // raised in a few load steps for the geometric nonlinearity.
     m_beams[b].steady(4);
   }
-  if (m_lag_damping > 0.0)
-    for (const beam::BeamMode& mode : m_beams.front().modes(6))
-      if (mode.lag_share > 0.5 && mode.frequency > 0.0) {
+  if (m_lag_damping > 0.0 || m_torsion_damping > 0.0)
+    for (const beam::BeamMode& mode : m_beams.front().modes(8)) {
+      if (!(mode.frequency > 0.0)) continue;
+      if (m_lag_damping > 0.0 && m_lag_omega == 0.0 && mode.lag_share > 0.5)
         m_lag_omega = mode.frequency;
-        break;
-      }
+      if (m_torsion_damping > 0.0 && m_torsion_omega == 0.0 && mode.torsion_share > 0.5)
+        m_torsion_omega = mode.frequency;
+    }
   m_defl.assign(nb, {});
   m_applied.assign(nb, {});
   update_deflections(0.0);
@@ -78,16 +81,28 @@ TrimControls AeroelasticSolver::controls() const {
   return {p.collective, p.cyclic_cos, p.cyclic_sin};
 }
 
-void AeroelasticSolver::add_lag_damping(int blade,
-                                        std::vector<beam::DistributedLoad>& loads) const {
-  if (!(m_lag_omega > 0.0)) return;
+void AeroelasticSolver::add_structural_damping(int blade,
+                                               std::vector<beam::DistributedLoad>& loads) const {
+  if (!(m_lag_omega > 0.0) && !(m_torsion_omega > 0.0)) return;
   const beam::BladeStructure& bs = m_beams[blade];
   const auto& mesh = bs.system().mesh();
+  // Twist rate: the beam's angular velocity about the span axis less the bearing's pitch rate.
+  double pitch_rate = 0.0;
+  panel_pitch(blade, m_aero->load_time(), &pitch_rate);
+  const beam::V3<double> e = m_frames.span_axis();
+  const double bearing = m_frames.beam_angle(pitch_rate);
   for (int i = 0; i < mesh.n_elements(); ++i) {
     const double r = bs.root_radius() + 0.5 * (mesh.node_arc[i] + mesh.node_arc[i + 1]);
+    const beam::SectionProperties& p = mesh.elements[i].section;
     // Lag is motion along y_a, the direction of blade motion (chordwise b2 up to pitch and cone).
-    loads[i].force_dead[1] -=
-        2.0 * m_lag_damping * m_lag_omega * mesh.elements[i].section.mass * bs.velocity(r)[1];
+    if (m_lag_omega > 0.0)
+      loads[i].force_dead[1] -= 2.0 * m_lag_damping * m_lag_omega * p.mass * bs.velocity(r)[1];
+    if (m_torsion_omega > 0.0) {
+      const beam::V3<double> w = bs.angular_velocity(r);
+      const double twist_rate = w[0] * e[0] + w[1] * e[1] + w[2] * e[2] - bearing;
+      const double m = 2.0 * m_torsion_damping * m_torsion_omega * p.I11 * twist_rate;
+      for (int k = 0; k < 3; ++k) loads[i].moment_dead[k] -= m * e[k];
+    }
   }
 }
 
@@ -126,7 +141,7 @@ void AeroelasticSolver::advance() {
           strip_loads(m_aero->section_loads(b), m_aero->node_radius(), m_aero->kinematics(),
                       m_aero->azimuth(b), m_beams[b], m_frames);
       m_applied[b] = element_loads(strips, m_beams[b], m_frames, ramp_factor(n));
-      add_lag_damping(b, m_applied[b]);
+      add_structural_damping(b, m_applied[b]);
       beam_step(b, m_applied[b], m_frames.beam_angle(panel_pitch(b, t + m_dt)));
     }
     m_beam_s +=

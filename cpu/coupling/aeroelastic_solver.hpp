@@ -85,7 +85,8 @@ class AeroelasticSolver {
   double ramp_factor(int step) const;
   bool free_wake_active(int step) const;
   TrimControls controls() const;
-  double lag_frequency() const { return m_lag_omega; }  // rad/s, 0 with no damping
+  double lag_frequency() const { return m_lag_omega; }          // rad/s, 0 with no damping
+  double torsion_frequency() const { return m_torsion_omega; }  // rad/s, 0 with no damping
   // Host time in the load transfer and the beam steps (s, summed over the run).
   double beam_seconds() const { return m_beam_s; }
 
@@ -113,7 +114,8 @@ class AeroelasticSolver {
   void set_beam_pitch(int blade, double t);
   void update_deflections(double t);
   std::vector<std::int32_t> layout() const;  // what a checkpoint must match
-  void add_lag_damping(int blade, std::vector<beam::DistributedLoad>& loads) const;
+  // Structural damping of the lowest lag and torsion modes as equivalent viscous loads.
+  void add_structural_damping(int blade, std::vector<beam::DistributedLoad>& loads) const;
   void beam_step(int blade, const std::vector<beam::DistributedLoad>& loads, double pitch);
   double panel_pitch(int blade, double t, double* rate = nullptr) const;
 
@@ -122,6 +124,7 @@ class AeroelasticSolver {
   int m_per_rev = 0, m_steps = 0;
   double m_dt = 0.0;
   double m_lag_damping = 0.0, m_lag_omega = 0.0;
+  double m_torsion_damping = 0.0, m_torsion_omega = 0.0;
   double m_beam_s = 0.0;
   // Thrust of the last step (N): the momentum inflow of the prescribed early wake. Checkpointed,
   // since a restored panel solver has no loads yet.

@@ -153,6 +153,46 @@ TEST(AeroelasticSolver, LagDampingRatioComesFromTheCase) {
   EXPECT_LT(worst, 1e-6 * largest);
 }
 
+// Torsion damping, like the lag's: off by default; its mode is the lowest with most of its motion
+// in torsion. For this blade (GJ 250 N m^2, polar inertia 6.23e-4 kg m, 1.56 m from the root
+// cutout) a clamped uniform shaft has (pi / 2L) sqrt(GJ / I11) = 638 rad/s, and rotation adds the
+// propeller moment, sqrt(638^2 + Omega^2) = 647 rad/s (Omega 109.12 rad/s); within 3 % with five
+// elements. At the first step the three runs share their state: the beam starts at rest while the
+// bearing already turns with the cyclic, so it twists at minus the pitch rate against it, and the
+// applied twisting moments differ by 2 zeta omega I11 times that rate: linear in zeta to rounding.
+TEST(AeroelasticSolver, TorsionDampingRatioComesFromTheCase) {
+  Case c = quiet_case();
+  EXPECT_EQ(c.rotor.structure->torsion_damping_ratio, 0.0);
+  AeroelasticSolver off(c, Backend::cpu);
+  EXPECT_EQ(off.torsion_frequency(), 0.0);
+  c.rotor.structure->torsion_damping_ratio = 0.02;
+  AeroelasticSolver two(c, Backend::cpu);
+  c.rotor.structure->torsion_damping_ratio = 0.04;
+  AeroelasticSolver four(c, Backend::cpu);
+  const double expected = std::hypot(0.5 * pi / 1.56 * std::sqrt(250.0 / 6.23e-4), 109.12);
+  std::printf("[ info ] torsion mode %.1f rad/s (%.2f /rev), uniform shaft %.1f rad/s\n",
+              two.torsion_frequency(), two.torsion_frequency() / 109.12, expected);
+  EXPECT_NEAR(two.torsion_frequency(), expected, 0.03 * expected);
+  EXPECT_EQ(two.torsion_frequency(), four.torsion_frequency());
+  EXPECT_EQ(two.lag_frequency(), off.lag_frequency());
+  for (AeroelasticSolver* s : {&off, &two, &four}) run_on(*s, 1);
+  const auto& l0 = off.applied_loads(0);
+  const auto& l2 = two.applied_loads(0);
+  const auto& l4 = four.applied_loads(0);
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < l0.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double d2 = l2[i].moment_dead[k] - l0[i].moment_dead[k];
+      const double d4 = l4[i].moment_dead[k] - l0[i].moment_dead[k];
+      worst = std::max(worst, std::abs(d4 - 2.0 * d2));
+      largest = std::max(largest, std::abs(d2));
+    }
+  std::printf("[ info ] torsion damping moment %.3g N m/m, linearity defect %.3g\n", largest,
+              worst);
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LT(worst, 1e-6 * largest);
+}
+
 // The velocity the non-penetration condition uses at each collocation point (rotation, pitch and
 // the beam's elastic velocities) is the rate of change of that point's position: compared with
 // the central difference of the positions one step either side, along the panel normal. At 1 deg
