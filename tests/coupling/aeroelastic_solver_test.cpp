@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "common/error.hpp"
@@ -120,32 +122,54 @@ TEST(AeroelasticSolver, OldCheckpointFormatIsRefused) {
   }
 }
 
+// How far the damping part of the loads blade 0 received is from linear in the ratio, for runs
+// at ratios 0, z and 2z: the worst |(l_2z - l_0) - 2 (l_z - l_0)| and the largest |l_z - l_0| over
+// the components `pick` reads (loads of one element to the values compared).
+struct Linearity {
+  double worst = 0.0, largest = 0.0;
+};
+template <class Pick>
+Linearity damping_linearity(AeroelasticSolver& off, AeroelasticSolver& one, AeroelasticSolver& two,
+                            Pick pick) {
+  const auto& l0 = off.applied_loads(0);
+  const auto& l1 = one.applied_loads(0);
+  const auto& l2 = two.applied_loads(0);
+  Linearity out;
+  for (std::size_t i = 0; i < l0.size(); ++i) {
+    const auto a = pick(l0[i]), b = pick(l1[i]), c = pick(l2[i]);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      out.worst = std::max(out.worst, std::abs((c[k] - a[k]) - 2.0 * (b[k] - a[k])));
+      out.largest = std::max(out.largest, std::abs(b[k] - a[k]));
+    }
+  }
+  return out;
+}
+
+// The reduced case's solver with a damping ratio of the structure at 0, 0.02 and 0.04.
+template <class Field>
+std::array<std::unique_ptr<AeroelasticSolver>, 3> at_ratios(Field field) {
+  Case c = quiet_case();
+  std::array<std::unique_ptr<AeroelasticSolver>, 3> out;
+  for (int k = 0; k < 3; ++k) {
+    (*c.rotor.structure).*field = 0.02 * k;
+    out[k] = std::make_unique<AeroelasticSolver>(c, Backend::cpu);
+  }
+  return out;
+}
+
 // The lag damping ratio comes from the case: 0 switches the damper off (no lag frequency is even
 // looked for), and a larger ratio changes the lag loads the beam receives, in proportion.
 TEST(AeroelasticSolver, LagDampingRatioComesFromTheCase) {
-  Case c = quiet_case();
-  c.rotor.structure->lag_damping_ratio = 0.0;
-  AeroelasticSolver off(c, Backend::cpu);
+  const auto solvers = at_ratios(&SectionStructure::lag_damping_ratio);
+  AeroelasticSolver &off = *solvers[0], &two = *solvers[1], &four = *solvers[2];
   EXPECT_EQ(off.lag_frequency(), 0.0);
-  c.rotor.structure->lag_damping_ratio = 0.02;
-  AeroelasticSolver two(c, Backend::cpu);
-  c.rotor.structure->lag_damping_ratio = 0.04;
-  AeroelasticSolver four(c, Backend::cpu);
   EXPECT_GT(two.lag_frequency(), 0.0);
   EXPECT_EQ(two.lag_frequency(), four.lag_frequency());
   // Step 1 starts at rest (no damping force); step 2 sees the lag velocity of step 1, identical
   // in all three runs, so the applied lag loads differ by 2 zeta omega m v: linear in zeta.
   for (AeroelasticSolver* s : {&off, &two, &four}) run_on(*s, 2);
-  const auto& l0 = off.applied_loads(0);
-  const auto& l2 = two.applied_loads(0);
-  const auto& l4 = four.applied_loads(0);
-  double worst = 0.0, largest = 0.0;
-  for (std::size_t i = 0; i < l0.size(); ++i) {
-    const double d2 = l2[i].force_dead[1] - l0[i].force_dead[1];
-    const double d4 = l4[i].force_dead[1] - l0[i].force_dead[1];
-    worst = std::max(worst, std::abs(d4 - 2.0 * d2));
-    largest = std::max(largest, std::abs(d2));
-  }
+  const auto [worst, largest] = damping_linearity(
+      off, two, four, [](const auto& l) { return std::array<double, 1>{l.force_dead[1]}; });
   std::printf("[ info ] lag damping load %.3g N/m, linearity defect %.3g N/m\n", largest, worst);
   EXPECT_GT(largest, 0.0);
   // Linear to 1 ppm: the defect is the rounding of the differences, eps |load| ~ 1e-14 N/m for
@@ -161,14 +185,10 @@ TEST(AeroelasticSolver, LagDampingRatioComesFromTheCase) {
 // bearing already turns with the cyclic, so it twists at minus the pitch rate against it, and the
 // applied twisting moments differ by 2 zeta omega I11 times that rate: linear in zeta to rounding.
 TEST(AeroelasticSolver, TorsionDampingRatioComesFromTheCase) {
-  Case c = quiet_case();
-  EXPECT_EQ(c.rotor.structure->torsion_damping_ratio, 0.0);
-  AeroelasticSolver off(c, Backend::cpu);
+  EXPECT_EQ(quiet_case().rotor.structure->torsion_damping_ratio, 0.0);
+  const auto solvers = at_ratios(&SectionStructure::torsion_damping_ratio);
+  AeroelasticSolver &off = *solvers[0], &two = *solvers[1], &four = *solvers[2];
   EXPECT_EQ(off.torsion_frequency(), 0.0);
-  c.rotor.structure->torsion_damping_ratio = 0.02;
-  AeroelasticSolver two(c, Backend::cpu);
-  c.rotor.structure->torsion_damping_ratio = 0.04;
-  AeroelasticSolver four(c, Backend::cpu);
   const double expected = std::hypot(0.5 * pi / 1.56 * std::sqrt(250.0 / 6.23e-4), 109.12);
   std::printf("[ info ] torsion mode %.1f rad/s (%.2f /rev), uniform shaft %.1f rad/s\n",
               two.torsion_frequency(), two.torsion_frequency() / 109.12, expected);
@@ -176,17 +196,8 @@ TEST(AeroelasticSolver, TorsionDampingRatioComesFromTheCase) {
   EXPECT_EQ(two.torsion_frequency(), four.torsion_frequency());
   EXPECT_EQ(two.lag_frequency(), off.lag_frequency());
   for (AeroelasticSolver* s : {&off, &two, &four}) run_on(*s, 1);
-  const auto& l0 = off.applied_loads(0);
-  const auto& l2 = two.applied_loads(0);
-  const auto& l4 = four.applied_loads(0);
-  double worst = 0.0, largest = 0.0;
-  for (std::size_t i = 0; i < l0.size(); ++i)
-    for (int k = 0; k < 3; ++k) {
-      const double d2 = l2[i].moment_dead[k] - l0[i].moment_dead[k];
-      const double d4 = l4[i].moment_dead[k] - l0[i].moment_dead[k];
-      worst = std::max(worst, std::abs(d4 - 2.0 * d2));
-      largest = std::max(largest, std::abs(d2));
-    }
+  const auto [worst, largest] =
+      damping_linearity(off, two, four, [](const auto& l) { return l.moment_dead; });
   std::printf("[ info ] torsion damping moment %.3g N m/m, linearity defect %.3g\n", largest,
               worst);
   EXPECT_GT(largest, 0.0);
