@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/units.hpp"
+
 namespace rw::coupling {
 namespace {
 
@@ -89,9 +91,8 @@ TEST(TrimController, StepWithinTheScatterLeavesThoseRows) {
   j0(0, 0) = 6.0e4;
   j0(1, 2) = 9.0e3;
   j0(2, 1) = 9.0e3;
-  const double deg = 0.017453292519943295;
-  TrimController trim({3300.0, 0.0, 0.0}, {3.4 * deg, 1.8 * deg, -1.4 * deg}, j0, 1e-2, 6600.0,
-                      0.06 * deg);
+  TrimController trim({3300.0, 0.0, 0.0}, {to_rad(3.4), to_rad(1.8), to_rad(-1.4)}, j0, 1e-2,
+                      6600.0, to_rad(0.06));
   RotorResponse first{3400.0, 10.0, -30.0};
   trim.update(first);  // steps at most 0.06 deg
   const Eigen::Matrix3d before = trim.jacobian();
