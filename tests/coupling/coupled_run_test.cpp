@@ -24,18 +24,60 @@ using test::columns_of;
 using test::fresh_dir;
 using test::reduced_hart2;
 
+// What every reduced case must show after 4 revolutions: the change per revolution falls, and
+// from the second change on (full loads, free wake) at least at the decay of the lag mode, the
+// slowest part of the transient: exp(-2 pi zeta w_lag / Omega) = 0.87 per revolution at the
+// default 2 % (0.81 for the discrete scheme at these steps). The trim's control steps re-excite
+// the solution, but they shrink every revolution as the controller converges, so they cannot hold
+// the contraction back. periodicity_run_test.cpp checks the lag decay itself, untrimmed. And
+// every output is there: rows for every step, blade and station, the trim history, the
+// checkpoint, and every microphone group's levels and histories.
+void expect_periodic_and_complete(const Case& c, const fs::path& out, const CoupledRunSummary& s) {
+  for (double d : s.periodicity_changes) std::printf("[ info ] change %.4g\n", d);
+  std::printf(
+      "[ info ] thrust %.1f N, tip flap mean %.4f m p2p %.4f m, torsion %.3f deg, particles %zu, "
+      "%.1f s\n",
+      s.thrust_N, s.tip_flap_mean_m, s.tip_flap_p2p_m, to_deg(s.tip_torsion_mean_rad), s.particles,
+      s.wall_s);
+  EXPECT_TRUE(s.divergence.empty()) << s.divergence;
+  EXPECT_EQ(s.steps, 72);
+  const std::vector<double>& d = s.periodicity_changes;
+  ASSERT_EQ(d.size(), 3u);
+  for (std::size_t k = 1; k < d.size(); ++k) EXPECT_LT(d[k], d[k - 1]);
+  const double w_lag = AeroelasticSolver(c, Backend::cpu).lag_frequency() / c.operating.omega;
+  EXPECT_LT(d[2], std::exp(-2.0 * pi * 0.02 * w_lag) * d[1]);
+  const std::size_t stations = c.discretisation.spanwise_panels;
+  EXPECT_EQ(all_rows(out / "rotor.csv").size(), 72u * columns_of(out / "rotor.csv"));
+  EXPECT_EQ(all_rows(out / "tip_deflection.csv").size(), 72u * 2 * 6);
+  EXPECT_EQ(all_rows(out / "loads.csv").size(), 72u * 2 * stations * 12);
+  EXPECT_GE(all_rows(out / "trim.csv").size(), 9u);
+  EXPECT_TRUE(fs::exists(out / "checkpoint.rwcp"));
+  EXPECT_TRUE(fs::exists(out / "noise" / "summary.json"));
+  ASSERT_EQ(s.noise.size(), c.acoustics.observers.size());
+  for (std::size_t g = 0; g < s.noise.size(); ++g) {
+    const ObserverGroup& o = c.acoustics.observers[g];
+    const std::size_t mics = std::size_t(o.count_u) * o.count_v;
+    const fs::path dir = out / "noise" / o.name;
+    EXPECT_EQ(s.noise[g].observers, int(mics)) << o.name;
+    EXPECT_EQ(test::finite_data_rows(dir / "levels.csv"), mics) << o.name;
+    for (std::size_t k = 0; k < mics; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "obs%04zu.csv", k);
+      EXPECT_EQ(test::finite_data_rows(dir / "histories" / name), 64u) << o.name << " " << name;
+    }
+    EXPECT_GT(s.noise[g].max_oaspl_db, 40.0) << o.name;
+    // 18 source frames per revolution (20 deg steps) and 2 blades: BPF harmonics up to 18 / 2 /
+    // 2 = 4 exist (the 64 observer samples alone would allow 16); BVISPL (6-40) is empty.
+    EXPECT_EQ(s.noise[g].bpf_harmonics_resolved, 4) << o.name;
+  }
+}
+
 TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
   const Case c = reduced_hart2(4.0);
   const fs::path out = fresh_dir("full");
   const CoupledRunSummary s = run_coupled(c, Backend::cpu, out);
-  for (double d : s.periodicity_changes) std::printf("[ info ] change %.4g\n", d);
-  std::printf(
-      "[ info ] thrust %.1f N, tip flap mean %.4f m p2p %.4f m, torsion %.3f deg, "
-      "changes %.3g %.3g %.3g .. %.3g, particles %zu, %.1f s\n",
-      s.thrust_N, s.tip_flap_mean_m, s.tip_flap_p2p_m, to_deg(s.tip_torsion_mean_rad),
-      s.periodicity_changes[0], s.periodicity_changes[1], s.periodicity_changes[2],
-      s.periodicity_changes.back(), s.particles, s.wall_s);
-  EXPECT_EQ(s.steps, 72);
+  // Measured: changes 0.58 -> 0.39 over the last two (trim residuals 37, 8.5, 2.7), a factor 0.67.
+  expect_periodic_and_complete(c, out, s);
   // Loads ramped linearly over the first revolution (18 steps), then full.
   const std::vector<double> rot = all_rows(out / "rotor.csv");
   const std::size_t nc = columns_of(out / "rotor.csv");
@@ -43,18 +85,6 @@ TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
   EXPECT_DOUBLE_EQ(rot[nc - 1], 0.0);
   EXPECT_NEAR(rot[9 * nc + nc - 1], 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(rot[30 * nc + nc - 1], 1.0);
-  // Periodicity: the change per revolution falls, and from the second change on (full loads,
-  // free wake) at least at the decay of the lag mode, the slowest part of the transient:
-  // exp(-2 pi zeta w_lag / Omega) = 0.87 per revolution at the default 2 % (0.81 for the discrete
-  // scheme at these steps). The trim's control steps re-excite the solution, but they shrink
-  // every revolution as the controller converges (scaled residuals 37, 8.5, 2.7), so they cannot
-  // hold the contraction back; measured 0.58 -> 0.39, a factor 0.67. periodicity_run_test.cpp
-  // checks the lag decay itself, untrimmed.
-  const std::vector<double>& d = s.periodicity_changes;
-  ASSERT_EQ(d.size(), 3u);
-  for (std::size_t k = 1; k < d.size(); ++k) EXPECT_LT(d[k], d[k - 1]);
-  const double w_lag = AeroelasticSolver(c, Backend::cpu).lag_frequency() / c.operating.omega;
-  EXPECT_LT(d[2], std::exp(-2.0 * pi * 0.02 * w_lag) * d[1]);
   // Summary means: those of rotor.csv over the last revolution (the same values, summed in the
   // same order, so equal to rounding); CP = P / (rho A (Omega R)^3) = Q Omega / (.. Omega R) = CQ.
   const struct {
@@ -74,17 +104,6 @@ TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
   }
   EXPECT_GT(s.cq, 0.0);
   EXPECT_NEAR(s.cp, s.cq, 1e-12 * s.cq);
-  // Outputs: every file, rows for every step and blade, finite numbers.
-  EXPECT_EQ(all_rows(out / "tip_deflection.csv").size(), 72u * 2 * 6);
-  EXPECT_EQ(all_rows(out / "loads.csv").size(), 72u * 2 * 6 * 12);
-  EXPECT_GE(all_rows(out / "trim.csv").size(), 9u);
-  EXPECT_TRUE(fs::exists(out / "checkpoint.rwcp"));
-  EXPECT_TRUE(fs::exists(out / "noise" / "summary.json"));
-  ASSERT_EQ(s.noise.size(), 1u);
-  EXPECT_GT(s.noise[0].max_oaspl_db, 40.0);
-  // 18 source frames per revolution (20 deg steps) and 2 blades: BPF harmonics up to 18 / 2 / 2 =
-  // 4 exist (the 64 observer samples alone would allow 16); BVISPL (6-40) is empty and flagged.
-  EXPECT_EQ(s.noise[0].bpf_harmonics_resolved, 4);
   EXPECT_GT(s.thrust_N, 300.0);
   // Flap relative to the 2.5 deg precone line: thrust (~830 N a blade) cones the blade to about
   // T (2/3 R) / (m Omega^2 R^3 / 3) = 2.1 deg, so the tip sits about (2.1 - 2.5) deg x 1.56 m
@@ -92,6 +111,23 @@ TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
   EXPECT_GT(s.tip_flap_mean_m, -0.04);
   EXPECT_LT(s.tip_flap_mean_m, 0.02);
   EXPECT_GT(s.tip_flap_p2p_m, 1e-3);
+}
+
+// HELINOISE case 1333 (the paper's Table 1 and 2 blade, its twist and pitch axis, no precone),
+// reduced like HART II, with both its microphone groups: the plane and the transverse line.
+TEST(CoupledRun, ReducedHelinoise1333BecomesPeriodicAndWritesEverything) {
+  const Case c = test::reduced_bo105("helinoise_1333.yaml", 4.0);
+  ASSERT_EQ(c.acoustics.observers.size(), 2u);
+  const fs::path out = fresh_dir("helinoise");
+  const CoupledRunSummary s = run_coupled(c, Backend::cpu, out);
+  expect_periodic_and_complete(c, out, s);
+  // Trimmed towards half the case's 3300 N; the trim's own convergence is TrimController's test.
+  EXPECT_GT(s.thrust_N, 0.5 * c.operating.trim->thrust);
+  EXPECT_LT(s.thrust_N, 1.5 * c.operating.trim->thrust);
+  // No precone: the thrust (825 N a blade) cones the tip up by about T (2/3 R) / (m Omega^2 R^3 /
+  // 3) = 2.1 deg x 1.56 m = 0.06 m, less the flexible root's share.
+  EXPECT_GT(s.tip_flap_mean_m, 0.01);
+  EXPECT_LT(s.tip_flap_mean_m, 0.1);
 }
 
 // A run stopped after its checkpoint at revolution 2 and restarted from it ends where the

@@ -1,10 +1,13 @@
 #pragma once
-// The reduced HART II case of the coupled tests (2 blades, 4 x 6 panels, 20 deg steps, 5 beam
-// elements): load ramp over the first revolution, the baseline's prescribed early wake until the
-// third, free wake from then on, trim and checkpoints every revolution, one small microphone grid.
+// The BO105 descent cases of the coupled tests cut down to 2 blades, 4 x 6 panels, 20 deg steps
+// and 5 beam elements: load ramp over the first revolution, the case's prescribed early wake until
+// the third, free wake from then on, trim and checkpoints every revolution, small microphone
+// groups.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,8 +17,10 @@
 
 namespace rw::coupling::test {
 
-inline Case reduced_hart2(double revolutions) {
-  Case c = read_case(std::string(RW_SOURCE_DIR) + "/cases/hart2_baseline.yaml").data;
+// `file` under cases/; every microphone group keeps its kind and extent with 3 x 2 (grid) or 3
+// (line) points.
+inline Case reduced_bo105(const std::string& file, double revolutions) {
+  Case c = read_case(std::string(RW_SOURCE_DIR) + "/cases/" + file).data;
   c.rotor.blades = 2;
   c.discretisation.chordwise_panels = 4;
   c.discretisation.spanwise_panels = 6;
@@ -26,15 +31,27 @@ inline Case reduced_hart2(double revolutions) {
   c.schedule.wake_start_revolution = 2.0;
   c.schedule.periodicity_tolerance = 0.0;  // run every revolution: the tests read the changes
   c.schedule.checkpoint_every_revolutions = 1.0;
-  c.operating.trim->thrust = 1650.0;  // half the rotor: half the thrust
+  c.operating.trim->thrust *= 0.5;  // half the rotor: half the thrust
   c.acoustics.samples_per_revolution = 64;
-  c.acoustics.observers.resize(1);
-  c.acoustics.observers[0].count_u = 3;
-  c.acoustics.observers[0].count_v = 2;
+  for (ObserverGroup& g : c.acoustics.observers) {
+    if (g.kind == ObserverKind::line) g.count_u = 3;
+    if (g.kind == ObserverKind::grid) {
+      g.count_u = 3;
+      g.count_v = 2;
+    }
+  }
   c.outputs.plots = false;
-  // Like cases/hart2_reduced.yaml: the GPU-sized wake options of the baseline stay off on the CPU.
+  // Like cases/hart2_reduced.yaml: the GPU-sized wake options of the full cases stay off on the
+  // CPU.
   c.wake.relaxation = 0.0;
   c.wake.merge_theta = 0.0;
+  return c;
+}
+
+// The HART II baseline reduced, with the microphone plane alone.
+inline Case reduced_hart2(double revolutions) {
+  Case c = reduced_bo105("hart2_baseline.yaml", revolutions);
+  c.acoustics.observers.resize(1);
   return c;
 }
 
@@ -53,6 +70,24 @@ inline std::size_t columns_of(const std::filesystem::path& csv) {
 
 inline std::vector<double> all_rows(const std::filesystem::path& csv) {
   return earlier_rows(csv, columns_of(csv), 1e300);
+}
+
+// Data rows of a CSV file whose header may follow '#' comment lines; every cell must be a
+// finite number, else 0 rows.
+inline std::size_t finite_data_rows(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+  }
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ','))
+      if (!std::isfinite(std::stod(cell))) return 0;
+    ++rows;
+  }
+  return rows;
 }
 
 }  // namespace rw::coupling::test

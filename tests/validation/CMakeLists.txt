@@ -35,3 +35,11 @@ add_test(NAME validation_wake_influence
          COMMAND ${RW_VALIDATION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_wake_influence.py)
 set_tests_properties(validation_wake_influence PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS validation)
+# The reduced UH-1H forward-flight case run by the program: periodic, complete, and the
+# thickness and loading noise where each should dominate.
+if(TARGET rotorwake)
+  add_test(NAME validation_uh1h_forward_reduced
+           COMMAND ${RW_VALIDATION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_uh1h_forward_reduced.py
+                   $<TARGET_FILE:rotorwake>)
+  set_tests_properties(validation_uh1h_forward_reduced PROPERTIES TIMEOUT 300 LABELS validation)
+endif()
