@@ -61,7 +61,10 @@ struct Rotor {
   bool clockwise = false;       // seen from above; false = counter-clockwise (positive about +z)
   double precone = 0.0;         // rad
   double pitch_axis = 0.25;     // chord fraction of the pitch (reference) axis from the leading edge
-  double aerodynamic_centre = 0.25;  // chord fraction
+  double aerodynamic_centre = 0.25;  // chord fraction; the reader accepts the quarter chord only
+  // The sections' non-circulatory moment of their pitch rate about the quarter chord (Theodorsen):
+  // the tables give steady moments, the panels' loads are applied at the quarter chord.
+  bool pitch_rate_moment = true;
   double hinge_offset = 0.0;    // m, structural root (clamp) radius for a hingeless blade
   BladeStations stations;
   std::vector<AirfoilSpec> airfoils;

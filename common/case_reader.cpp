@@ -171,9 +171,17 @@ Rotor read_rotor(MapReader& root, const std::filesystem::path& case_dir) {
   out.pitch_axis = r.number("pitch_axis", unit::chord, in_range(0.0, 1.0), 0.25);
   out.aerodynamic_centre = r.number("aerodynamic_centre", unit::chord, in_range(0.0, 1.0), 0.25);
   out.hinge_offset = r.number("hinge_offset", unit::m, non_negative(), 0.0);
+  out.pitch_rate_moment =
+      r.choice("unsteady_pitching_moment", {"theodorsen", "none"}, "theodorsen") == "theodorsen";
   read_airfoils(r, case_dir, out);
   read_blade(r, out);
   read_structure(r, out);
+  // The section loads act at the quarter chord, about which C81 tables give their moments; an
+  // aerodynamic centre elsewhere would need the tables' moments moved, which nothing does.
+  if (out.aerodynamic_centre != 0.25)
+    r.fail("aerodynamic_centre",
+           "0.25 (the section loads act at the quarter chord, the C81 tables' moment point)",
+           input::format_number(out.aerodynamic_centre));
   if (out.hinge_offset >= out.radius)
     r.fail("hinge_offset", "a radius smaller than the rotor radius", input::format_number(out.hinge_offset));
   r.finish();

@@ -55,10 +55,12 @@
 // rotor.structure.lag_damping_ratio, default 0.02; omega_lag the lowest lag-dominated rotating
 // frequency of the beam at its steady state), from the velocity at the start of the step.
 // Torsion the same way (rotor.structure.torsion_damping_ratio, default 0.02): a twisting moment
-// -2 zeta omega_tors I11 times the elastic twist rate. The coupled model leaves the HART II
-// blade's torsion mode (5.9/rev) slightly unstable through its returning wake (-0.6 % of critical
-// in hover, coupling_time_step_test.cpp); its structural damping, not the time scheme's, must
-// hold it, or it grows at fine steps.
+// -2 zeta omega_tors I11 times the elastic twist rate. The air damps torsion far more: the
+// sections' non-circulatory pitch-rate moment about the quarter chord (Theodorsen; on by default,
+// rotor.unsteady_pitching_moment, panel/section_loads.hpp) gives the HART II blade's torsion
+// mode (5.9/rev) 15 % of critical in hover. Without it the coupled model leaves that mode slightly
+// unstable through its returning wake (-0.6 %), and it grew at fine steps
+// (coupling_time_step_test.cpp).
 //
 // Trim updates and checkpoints. A trim update changes the pitch controls of the panel solver in
 // place (RotorSolver::set_pitch): strengths, near-wake strip, pending line, markers and particles

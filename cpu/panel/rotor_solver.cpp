@@ -175,6 +175,12 @@ void RotorSolver::compute_loads(const std::vector<Vec3>& wake_velocity,
   std::vector<Vec3> ustrip(pts.size());
   m_kernels->segment_velocity(strips, pts, ustrip);
   const Vec3 u_inf = m_kinematics.free_stream();
+  SectionConditions flow;
+  flow.free_stream = u_inf;
+  flow.blade_frame_omega = m_kinematics.omega_vector();
+  flow.density = m_case.operating.density;
+  flow.speed_of_sound = m_case.operating.speed_of_sound;
+  flow.pitch_rate_moment = m_case.rotor.pitch_rate_moment;
   std::size_t off = 0;
   for (int b = 0; b < blades(); ++b) {
     const SurfacePanels& s = m_surface[b];
@@ -183,8 +189,8 @@ void RotorSolver::compute_loads(const std::vector<Vec3>& wake_velocity,
       q[p] = u_inf + wake_velocity[off + p] + ustrip[off + p] - s.body_vel[p];
     pressure_jumps(s, m_gamma.data() + off, dgdt.data() + off, q.data(), m_case.operating.density,
                    m_dp[b]);
-    panel::section_loads(s, m_geometry, m_dp[b], m_gamma.data() + off, u_inf, m_polars.get(),
-                         m_case.operating.density, m_case.operating.speed_of_sound, m_sections[b]);
+    panel::section_loads(s, m_geometry, m_dp[b], m_gamma.data() + off, flow, m_polars.get(),
+                         m_sections[b]);
     off += s.panels();
   }
 }

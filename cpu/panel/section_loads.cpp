@@ -57,9 +57,11 @@ void pressure_jumps(const SurfacePanels& s, const double* gamma, const double* d
 }
 
 void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::vector<double>& dp,
-                   const double* gamma, const Vec3& free_stream, const SectionPolars* polars,
-                   double rho, double a, std::vector<SectionLoad>& out) {
+                   const double* gamma, const SectionConditions& flow, const SectionPolars* polars,
+                   std::vector<SectionLoad>& out) {
   out.assign(s.ns, SectionLoad{});
+  const double rho = flow.density;
+  const Vec3& free_stream = flow.free_stream;
   const double sg = s.sense;
   // Sections are annuli (r = const), normal to the relative flow of the rotation: the blade-
   // element loading dL/dr, the effective angle of attack and the tables refer to them. The
@@ -103,7 +105,11 @@ void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::ve
     Vec3 v = free_stream - (vle + (vte - vle) * 0.25);
     v -= es * dot(v, es);
     L.speed = norm(v);
-    L.mach = L.speed / a;
+    L.mach = L.speed / flow.speed_of_sound;
+    // The chord line's rotation relative to the blade frame: control pitch and elastic twist.
+    const Vec3 wle = vle - cross(flow.blade_frame_omega, le);
+    const Vec3 wte = vte - cross(flow.blade_frame_omega, te);
+    L.pitch_rate = dot(wle - wte, nc) / norm(te - le);
     const double qdyn = 0.5 * rho * L.speed * L.speed;
     Vec3 f{};
     for (int i = 0; i < s.nc; ++i) {
@@ -124,6 +130,13 @@ void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::ve
     L.dL_dr = fn * ca - fc * sa;
     const double cd = polars ? polars->cd(L.r, L.alpha_eff, L.mach) : 0.0;
     L.cm = polars ? polars->cm(L.r, L.alpha_eff, L.mach) : 0.0;
+    // The loads above act at the quarter chord, where the circulatory lift of a pitching and
+    // plunging section acts at any frequency (Theodorsen). Its non-circulatory loads leave a
+    // moment about that point, -pi rho b^2 (V b dtheta/dt + b/2 d2h/dt2 + 3/8 b^2 d2theta/dt2):
+    // the tables, being steady, hold none of it. The rate term is the pitch damping that the
+    // blades' torsion modes get from the air; the two acceleration terms (added inertia of
+    // 3 pi/128 rho c^4, under 3 % of the HART II sections' polar inertia) are left out.
+    if (flow.pitch_rate_moment) L.cm -= 0.25 * pi * L.chord * L.pitch_rate / L.speed;
     L.dD_dr = qdyn * L.chord * cd;
     L.dM_dr = qdyn * L.chord * L.chord * L.cm;
     L.cl = L.dL_dr / (qdyn * L.chord);

@@ -42,25 +42,39 @@ struct SectionLoad {
   double width = 0.0;  // m, spanwise width of the strip
   double dL_dr = 0.0;  // N/m, lift normal to the effective inflow
   double dD_dr = 0.0;  // N/m, profile drag from the table, along the effective inflow
-  double dM_dr = 0.0;  // N m/m, quarter-chord moment from the table, nose up positive
+  double dM_dr = 0.0;  // N m/m, quarter-chord moment (table and pitch rate), nose up positive
   double cn = 0.0;     // normal force coefficient (normal to the chord)
   double cm = 0.0;
-  double cn_m2 = 0.0;      // cn * Mach^2
-  double cl = 0.0;         // lift coefficient
-  double alpha_eff = 0.0;  // rad
-  double mach = 0.0;       // from the kinematic velocity normal to the span
-  double speed = 0.0;      // m/s, same velocity
-  double gamma = 0.0;      // m^2/s, bound circulation (trailing-edge ring strength)
-  Vec3 position;           // quarter-chord point, hub frame
-  Vec3 force;              // N/m, hub frame
-  Vec3 moment;             // N m/m, hub frame
+  double cn_m2 = 0.0;       // cn * Mach^2
+  double cl = 0.0;          // lift coefficient
+  double alpha_eff = 0.0;   // rad
+  double mach = 0.0;        // from the kinematic velocity normal to the span
+  double speed = 0.0;       // m/s, same velocity
+  double pitch_rate = 0.0;  // rad/s, of the chord line relative to the blade frame, nose up
+  double gamma = 0.0;       // m^2/s, bound circulation (trailing-edge ring strength)
+  Vec3 position;            // quarter-chord point, hub frame
+  Vec3 force;               // N/m, hub frame
+  Vec3 moment;              // N m/m, hub frame
+};
+
+// The flow and the frame the section loads are found in.
+struct SectionConditions {
+  Vec3 free_stream;  // m/s, hub frame
+  // rad/s: the blade frame's angular velocity (hub frame, about the hub centre). The sections'
+  // pitch rate is their chord line's rotation relative to it.
+  Vec3 blade_frame_omega;
+  double density = 1.225, speed_of_sound = 340.3;
+  // Add each section's non-circulatory moment of its pitch rate about the quarter chord,
+  // Theodorsen's -pi rho b^3 V dtheta/dt (b the half chord), to the table's steady moment.
+  bool pitch_rate_moment = true;
 };
 
 // Section loads of every strip from the panel pressure jumps, as loads of annular sections: less
 // the lift that the blade's own rotational cross flow moves across the straight strip boundaries
-// (section_loads.cpp says why). polars may be null (potential lift only: drag and moment zero).
+// (section_loads.cpp says why). polars may be null (potential lift only: drag and the table's
+// moment zero).
 void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::vector<double>& dp,
-                   const double* gamma, const Vec3& free_stream, const SectionPolars* polars,
-                   double rho, double speed_of_sound, std::vector<SectionLoad>& out);
+                   const double* gamma, const SectionConditions& flow, const SectionPolars* polars,
+                   std::vector<SectionLoad>& out);
 
 }  // namespace rw::panel

@@ -19,13 +19,16 @@ const std::string kCases = std::string(RW_SOURCE_DIR) + "/cases/";
 // A small valid case; tests break one thing at a time.
 std::string minimal_case(const std::string& rotor_extra = "", const std::string& rest = "") {
   return "name: t\nrotor:\n  blades: 2\n  radius: 1.0\n  root_cutout: 0.2\n  airfoils:\n"
-         "    - {name: A, table: " + kCases + "airfoils/NACA23012_HART2.C81, camber_line: \"0012\"}\n"
+         "    - {name: A, table: " +
+         kCases +
+         "airfoils/NACA23012_HART2.C81, camber_line: \"0012\"}\n"
          "  stations:\n    r: [0.2, 1.0]\n    chord: [0.1, 0.1]\n    twist: [0, 0]\n" +
          rotor_extra + "operating:\n  rpm: 1000\n" + rest;
 }
 
 TEST(CaseReader, ShippedCasesAreValid) {
-  for (const char* name : {"caradonna_tung_hover", "hart2_baseline", "helinoise_1333", "uh1h_hover"}) {
+  for (const char* name :
+       {"caradonna_tung_hover", "hart2_baseline", "helinoise_1333", "uh1h_hover"}) {
     SCOPED_TRACE(name);
     const LoadedCase lc = read_case(kCases + name + ".yaml");
     EXPECT_EQ(lc.data.name, name);
@@ -55,7 +58,8 @@ TEST(CaseReader, ResolvedCaseReadsBackToItself) {
 
 TEST(CaseReader, OverridesApplyBeforeValidation) {
   const auto f = write_temp("ok.yaml", minimal_case());
-  const Case c = read_case(f.string(), {"operating.pitch.collective=8", "wake.kernel=gaussian"}).data;
+  const Case c =
+      read_case(f.string(), {"operating.pitch.collective=8", "wake.kernel=gaussian"}).data;
   EXPECT_DOUBLE_EQ(c.operating.pitch.collective, 8.0 * deg);
   EXPECT_EQ(c.wake.kernel, VortexKernel::gaussian);
   expect_error<InputError>([&] { read_case(f.string(), {"operating.rpm=-5"}); },
@@ -63,8 +67,9 @@ TEST(CaseReader, OverridesApplyBeforeValidation) {
 }
 
 TEST(CaseReader, StationsMustIncrease) {
-  const auto f = write_temp("bad_r.yaml", minimal_case(
-      "", "").replace(minimal_case().find("r: [0.2, 1.0]"), 13, "r: [0.5, 0.4]"));
+  const auto f = write_temp(
+      "bad_r.yaml",
+      minimal_case("", "").replace(minimal_case().find("r: [0.2, 1.0]"), 13, "r: [0.5, 0.4]"));
   expect_error<InputError>([&] { read_case(f.string()); },
                            {"bad_r.yaml:9:", "rotor.stations.r", "strictly increasing", "item 2"});
 }
@@ -73,23 +78,25 @@ TEST(CaseReader, StationListsMustMatchInLength) {
   std::string text = minimal_case();
   text.replace(text.find("chord: [0.1, 0.1]"), 17, "chord: [0.1, 0.1, 0.1]");
   const auto f = write_temp("bad_len.yaml", text);
-  expect_error<InputError>([&] { read_case(f.string()); },
-                           {"bad_len.yaml:10:", "rotor.stations.chord", "one value per station (2)",
-                            "3 values"});
+  expect_error<InputError>(
+      [&] { read_case(f.string()); },
+      {"bad_len.yaml:10:", "rotor.stations.chord", "one value per station (2)", "3 values"});
 }
 
 TEST(CaseReader, UnknownAirfoilNameSuggestsAKnownOne) {
   const auto f = write_temp("bad_af.yaml", minimal_case("    airfoil: [A, B]\n"));
-  expect_error<InputError>([&] { read_case(f.string()); },
-                           {"rotor.stations.airfoil", "'B' at item 2", "names from rotor.airfoils"});
+  expect_error<InputError>(
+      [&] { read_case(f.string()); },
+      {"rotor.stations.airfoil", "'B' at item 2", "names from rotor.airfoils"});
 }
 
 TEST(CaseReader, MissingTableFileIsNamed) {
   std::string text = minimal_case();
   text.replace(text.find("NACA23012_HART2.C81"), 19, "NOPE.C81");
   const auto f = write_temp("bad_table.yaml", text);
-  expect_error<InputError>([&] { read_case(f.string()); },
-                           {"bad_table.yaml:7:", "rotor.airfoils[0].table", "NOPE.C81", "does not exist"});
+  expect_error<InputError>(
+      [&] { read_case(f.string()); },
+      {"bad_table.yaml:7:", "rotor.airfoils[0].table", "NOPE.C81", "does not exist"});
 }
 
 TEST(CaseReader, MalformedTableIsReportedAtValidation) {
@@ -107,8 +114,9 @@ TEST(CaseReader, RotorSpeedExactlyOnce) {
 }
 
 TEST(CaseReader, WakeMustStartBeforeTheEnd) {
-  const auto f = write_temp("wake.yaml", minimal_case("", "schedule:\n  revolutions: 2\n"
-                                                          "  wake_start_revolution: 3\n"));
+  const auto f = write_temp("wake.yaml", minimal_case("",
+                                                      "schedule:\n  revolutions: 2\n"
+                                                      "  wake_start_revolution: 3\n"));
   expect_error<InputError>([&] { read_case(f.string()); },
                            {"wake.yaml:16:", "schedule.wake_start_revolution", "found 3"});
 }
@@ -143,17 +151,41 @@ TEST(CaseReader, LagDampingRatioDefaultsRangeAndResolvedEntry) {
   }
 }
 
+// The sections' pitch-rate moment: on unless the case says none; a misspelt choice is named.
+TEST(CaseReader, UnsteadyPitchingMomentDefaultsToTheodorsen) {
+  const auto on = write_temp("prm_default.yaml", minimal_case());
+  EXPECT_TRUE(read_case(on.string()).data.rotor.pitch_rate_moment);
+  const auto off = write_temp("prm_none.yaml", minimal_case("  unsteady_pitching_moment: none\n"));
+  EXPECT_FALSE(read_case(off.string()).data.rotor.pitch_rate_moment);
+  const auto bad =
+      write_temp("prm_bad.yaml", minimal_case("  unsteady_pitching_moment: theodorsn\n"));
+  expect_error<InputError>([&] { read_case(bad.string()); },
+                           {"prm_bad.yaml:", "rotor.unsteady_pitching_moment", "theodorsen"});
+}
+
+// The loads act at the quarter chord, the tables' moment point: any other aerodynamic centre is
+// refused, not silently ignored.
+TEST(CaseReader, AerodynamicCentreMustBeTheQuarterChord) {
+  const auto f = write_temp("ac.yaml", minimal_case("  aerodynamic_centre: 0.3\n"));
+  expect_error<InputError>([&] { read_case(f.string()); },
+                           {"ac.yaml:", "rotor.aerodynamic_centre", "0.25", "found 0.3"});
+}
+
 TEST(CaseReader, UnknownTopLevelSectionIsRejected) {
   const auto f = write_temp("extra.yaml", minimal_case("", "acoustic:\n  enabled: true\n"));
-  expect_error<InputError>([&] { read_case(f.string()); },
-                           {"extra.yaml:14:1", "acoustic", "unknown key", "did you mean 'acoustics'"});
+  expect_error<InputError>(
+      [&] { read_case(f.string()); },
+      {"extra.yaml:14:1", "acoustic", "unknown key", "did you mean 'acoustics'"});
 }
 
 TEST(CaseReader, GridObserverNeedsThreeCoordinates) {
-  const auto f = write_temp("obs.yaml", minimal_case("", "acoustics:\n  enabled: true\n  observers:\n"
-      "    - {name: p, kind: point, position: [1, 2]}\n"));
-  expect_error<InputError>([&] { read_case(f.string()); },
-                           {"obs.yaml:17:", "acoustics.observers[0].position", "three coordinates"});
+  const auto f =
+      write_temp("obs.yaml", minimal_case("",
+                                          "acoustics:\n  enabled: true\n  observers:\n"
+                                          "    - {name: p, kind: point, position: [1, 2]}\n"));
+  expect_error<InputError>(
+      [&] { read_case(f.string()); },
+      {"obs.yaml:17:", "acoustics.observers[0].position", "three coordinates"});
 }
 
 }  // namespace

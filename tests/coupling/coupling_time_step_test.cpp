@@ -1,5 +1,7 @@
-// The damping of the blades' first torsion mode in hover, measured by free decay: its convergence
-// with the time step, its dip at an integer frequency ratio (Loewy's returning wake), and the
+// The damping of the blades' first torsion mode in hover, measured by free decay: the pitch
+// damping the sections' non-circulatory moment gives it, and, with that moment off (the mode then
+// near neutral, where the coupling's smaller terms decide), the convergence of what is left with
+// the time step, its dip at an integer frequency ratio (Loewy's returning wake), and the
 // structural damping the case adds.
 #include <gtest/gtest.h>
 
@@ -19,8 +21,9 @@ namespace {
 // The reduced HART II blade pair in hover (no free stream, no shaft tilt, no cyclic, no trim)
 // under the prescribed wake: after the load ramp ends the loads are steady, and what the ramp's
 // end set ringing is the blades' free response.
-Case hover(double step_deg, double torsion_damping, double gj_scale = 1.0) {
+Case hover(double step_deg, double torsion_damping, double gj_scale, bool pitch_rate_moment) {
   Case c = test::reduced_hart2(2.0);
+  c.rotor.pitch_rate_moment = pitch_rate_moment;
   c.acoustics.enabled = false;
   c.operating.free_stream = 0.0;
   c.operating.shaft_angle = 0.0;
@@ -74,8 +77,9 @@ Fit damped_fit(const std::vector<double>& t, const std::vector<double>& x, doubl
   return best;
 }
 
-Fit torsion_decay(double step_deg, double torsion_damping, double gj_scale = 1.0) {
-  const Case c = hover(step_deg, torsion_damping, gj_scale);
+Fit torsion_decay(double step_deg, double torsion_damping, double gj_scale = 1.0,
+                  bool pitch_rate_moment = false) {
+  const Case c = hover(step_deg, torsion_damping, gj_scale, pitch_rate_moment);
   AeroelasticSolver s(c, Backend::cpu);
   const int n = static_cast<int>(c.schedule.revolutions * s.steps_per_revolution());
   const int first = s.steps_per_revolution() + s.steps_per_revolution() / 12;
@@ -89,8 +93,11 @@ Fit torsion_decay(double step_deg, double torsion_damping, double gj_scale = 1.0
   const double omega0 = 6.0 * std::sqrt(gj_scale) * c.operating.omega;
   Fit f = damped_fit(t, x, omega0);
   f.dt = s.dt();
-  std::printf("[ info ] step %.1f deg, zeta_s %.2f, GJ x %.2f: %.3f/rev, zeta %.5f\n", step_deg,
-              torsion_damping, gj_scale, f.omega / c.operating.omega, f.zeta());
+  std::printf(
+      "[ info ] step %.1f deg, zeta_s %.2f, GJ x %.2f, pitch-rate moment %s: %.3f/rev, "
+      "zeta %.5f\n",
+      step_deg, torsion_damping, gj_scale, pitch_rate_moment ? "on" : "off",
+      f.omega / c.operating.omega, f.zeta());
   return f;
 }
 
@@ -103,6 +110,43 @@ double bdf2_damping(double w_dt) {
   return -s.real() / std::abs(s);
 }
 
+// Theodorsen's non-circulatory moment about the quarter chord, -pi rho b^3 V dtheta/dt, damps a
+// torsion mode by zeta = int (pi/8) rho Omega r c^3 phi^2 dr / (2 omega int I11 phi^2 dr) in strip
+// theory (phi the quarter sine of a uniform cantilever in torsion), times the mode's share of
+// torsion. The HART II blade is light in torsion (I11 = 6.2e-4 kg m), so the air damps it
+// heavily: estimate 0.178 (share 1.00 on this 5-element beam). Measured at 2 deg steps: 0.1458
+// with the moment against -0.0046 without, 0.150 added, 0.85 of the estimate. Bounds 0.75 and
+// 1.05 of it: the estimate takes the structural mode shape alone, while the coupled mode also
+// moves in flap, which this moment does not damp, and a mode this damped is fitted over its
+// first few cycles.
+TEST(CouplingTimeStep, PitchRateMomentGivesTheTorsionModeTheodorsensDamping) {
+  const Case c = hover(2.0, 0.0, 1.0, true);
+  const Fit on = torsion_decay(2.0, 0.0, 1.0, true), off = torsion_decay(2.0, 0.0);
+  const SectionStructure& st = *c.rotor.structure;
+  const double r0 = c.rotor.hinge_offset, R = c.rotor.radius, chord = c.rotor.stations.chord[0];
+  double aero = 0.0, inertia = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const double r = r0 + (k + 0.5) / 1000.0 * (R - r0);
+    const double phi2 = std::pow(std::sin(0.5 * pi * (r - r0) / (R - r0)), 2);
+    aero += pi / 8.0 * c.operating.density * c.operating.omega * r * std::pow(chord, 3) * phi2;
+    inertia += st.i11[0] * phi2;
+  }
+  double share = 0.0, nearest = 1e300;  // of the beam's mode nearest the fitted frequency
+  for (const auto& m : AeroelasticSolver(c, Backend::cpu).beam(0).modes(6))
+    if (std::abs(m.frequency - off.omega) < nearest) {
+      nearest = std::abs(m.frequency - off.omega);
+      share = m.torsion_share;
+    }
+  const double estimate = aero / (2.0 * on.omega * inertia) * share;
+  const double added = on.zeta() - off.zeta();
+  std::printf("[ info ] added %.4f, strip-theory estimate %.4f (torsion share %.2f)\n", added,
+              estimate, share);
+  EXPECT_GT(added, 0.75 * estimate);
+  EXPECT_LT(added, 1.05 * estimate);
+}
+
+// The tests below leave the pitch-rate moment off: they measure the smaller terms that decide a
+// torsion mode near neutral.
 // Without structural damping the coupled model leaves this mode (5.9/rev) at -0.66 % of critical
 // once the scheme's own damping is taken off; at 2 and 1 deg that is 0.21 and 0.03 %, and what
 // is left agrees between the two steps to 2e-5 (bound 1e-3, a sixth of the mode's damping; with

@@ -18,15 +18,24 @@ namespace {
 
 constexpr double kRho = 1.225;
 
-struct Blade {
+Case caradonna_tung_blade(double precone_deg) {
   Case k = testing::caradonna_tung(8.0, 4, 10, 10.0, 1.0);
-  BladeGeometry g{k.rotor, k.discretisation};
+  k.rotor.precone = to_rad(precone_deg);
+  return k;
+}
+
+struct Blade {
+  Case k;
+  BladeGeometry g;
   SurfacePanels s;
   std::vector<double> gamma, zero;
-  Blade() {
+  Vec3 omega;
+  explicit Blade(double pitch_rate = 0.0, double precone_deg = 0.0)
+      : k(caradonna_tung_blade(precone_deg)),
+        g(k.rotor, k.discretisation),
+        omega{0.0, 0.0, k.operating.omega} {
     std::vector<Vec3> x, v;
-    g.build(k.operating.pitch.collective, 0.0, {}, x, v);
-    const Vec3 omega{0.0, 0.0, k.operating.omega};
+    g.build(k.operating.pitch.collective, pitch_rate, {}, x, v);
     for (std::size_t n = 0; n < x.size(); ++n) v[n] += cross(omega, x[n]);
     build_surface_panels(x, v, g.chordwise_panels(), g.spanwise_panels(), g.sense(), s);
     const double r0 = k.rotor.root_cutout, R = k.rotor.radius;
@@ -37,6 +46,13 @@ struct Blade {
       for (int i = 0; i < s.nc; ++i) gamma.push_back(2.0 * span * std::sqrt((i + 1.0) / s.nc));
     }
     zero.assign(gamma.size(), 0.0);
+  }
+  SectionConditions conditions(bool pitch_rate_moment) const {
+    SectionConditions c;
+    c.blade_frame_omega = omega;
+    c.density = kRho;
+    c.pitch_rate_moment = pitch_rate_moment;
+    return c;
   }
   // Relative velocity of the rotation at the collocation points, plus a uniform extra flow.
   std::vector<Vec3> relative_flow(const Vec3& extra) const {
@@ -97,7 +113,7 @@ TEST(SectionLoads, AnnularSectionsCarryTheBoundVortexForce) {
   std::vector<double> dp;
   pressure_jumps(b.s, b.gamma.data(), b.zero.data(), q.data(), kRho, dp);
   std::vector<SectionLoad> L;
-  section_loads(b.s, b.g, dp, b.gamma.data(), {}, nullptr, kRho, 340.3, L);
+  section_loads(b.s, b.g, dp, b.gamma.data(), b.conditions(false), nullptr, L);
   double total = 0.0, lattice = 0.0;
   for (int j = 0; j < b.s.ns; ++j) {
     // Normal force per unit span back from the effective angle (cn = 2 pi alpha_eff).
@@ -118,6 +134,31 @@ TEST(SectionLoads, AnnularSectionsCarryTheBoundVortexForce) {
   EXPECT_LT(L[n - 2].dL_dr, L[n - 3].dL_dr);
   EXPECT_GT(L[0].dL_dr, 0.0);
   EXPECT_LT(L[0].dL_dr, L[1].dL_dr);
+}
+
+TEST(SectionLoads, PitchRateMomentIsTheodorsensAboutTheQuarterChord) {
+  // A coned blade (5 deg) turning at 1250 rpm and pitching at 4 rad/s about its pitch axis: the
+  // sections' chord lines turn at 4 rad/s relative to the blade frame, while the rotation's own
+  // component along the coned span (Omega sin 5 deg = 11.4 rad/s) is no pitch motion of the
+  // section and must not count. The moment about the quarter chord then gains Theodorsen's
+  // non-circulatory -pi rho b^3 V dtheta/dt: cm - (pi/4) c dtheta/dt / V. Tolerances: round-off.
+  for (const double rate : {0.0, 4.0}) {
+    const Blade b(rate, 5.0);
+    const std::vector<Vec3> q = b.relative_flow({});
+    std::vector<double> dp;
+    pressure_jumps(b.s, b.gamma.data(), b.zero.data(), q.data(), kRho, dp);
+    std::vector<SectionLoad> with, without;
+    section_loads(b.s, b.g, dp, b.gamma.data(), b.conditions(true), nullptr, with);
+    section_loads(b.s, b.g, dp, b.gamma.data(), b.conditions(false), nullptr, without);
+    for (int j = 0; j < b.s.ns; ++j) {
+      EXPECT_NEAR(with[j].pitch_rate, rate, 1e-9) << "strip " << j;
+      const double expected = -0.25 * pi * with[j].chord * rate / with[j].speed;
+      EXPECT_NEAR(with[j].cm - without[j].cm, expected, 1e-12) << "strip " << j;
+      const double qc2 = 0.5 * kRho * with[j].speed * with[j].speed * with[j].chord * with[j].chord;
+      EXPECT_NEAR(with[j].dM_dr - without[j].dM_dr, qc2 * expected, 1e-9 * qc2) << "strip " << j;
+      EXPECT_EQ(with[j].dL_dr, without[j].dL_dr);
+    }
+  }
 }
 
 }  // namespace
