@@ -17,8 +17,9 @@
 // first order in the coupling. With discretisation.load_extrapolation: linear the beams step
 // under 2 F_n - F_n-1 instead, the loads of t_n+1 to second order (the first step, with no loads
 // before it, takes F_0; a jump of the loads, as at a trim update, is overshot once by its size).
-// Measured on the reduced HART II blade pair: the hover torsion mode's damping, less the BDF2
-// scheme's own, is -0.66 % at 2 and at 1 deg with it, and -0.88 / -0.82 % without
+// Measured on the reduced HART II blade pair, with the sections' pitch-rate moment off (the
+// torsion mode then near neutral): the hover torsion mode's damping, less the BDF2 scheme's own,
+// is -0.66 % at 2 and at 1 deg with it, and -0.88 / -0.82 % without
 // (coupling_time_step_test.cpp); the tip flap's peak to peak at 20, 10, 5 and 2.5 deg steps
 // converges from both sides, 58.2 / 57.7 / 55.5 / 54.6 mm with it and 45.9 / 50.4 / 51.7 /
 // 52.8 mm without (trimmed, so the controls differ too): other first-order parts of the step are
