@@ -13,6 +13,7 @@
 #include "cpu/coupling/aeroelastic_solver.hpp"
 #include "cpu/coupling/coupled_io.hpp"
 #include "reduced_case.hpp"
+#include "tests/acoustics/csv_table.hpp"
 
 namespace rw::coupling {
 namespace {
@@ -32,6 +33,15 @@ using test::reduced_hart2;
 // the contraction back. periodicity_run_test.cpp checks the lag decay itself, untrimmed. And
 // every output is there: rows for every step, blade and station, the trim history, the
 // checkpoint, and every microphone group's levels and histories.
+// Rows of a numeric table, or 0 if any cell is not a finite number.
+std::size_t finite_rows(const fs::path& csv) {
+  const auto rows = acoustics::test::read_csv_table(csv.string());
+  for (const auto& row : rows)
+    for (double x : row)
+      if (!std::isfinite(x)) return 0;
+  return rows.size();
+}
+
 void expect_periodic_and_complete(const Case& c, const fs::path& out, const CoupledRunSummary& s) {
   for (double d : s.periodicity_changes) std::printf("[ info ] change %.4g\n", d);
   std::printf(
@@ -59,11 +69,11 @@ void expect_periodic_and_complete(const Case& c, const fs::path& out, const Coup
     const std::size_t mics = std::size_t(o.count_u) * o.count_v;
     const fs::path dir = out / "noise" / o.name;
     EXPECT_EQ(s.noise[g].observers, int(mics)) << o.name;
-    EXPECT_EQ(test::finite_data_rows(dir / "levels.csv"), mics) << o.name;
+    EXPECT_EQ(finite_rows(dir / "levels.csv"), mics) << o.name;
     for (std::size_t k = 0; k < mics; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "obs%04zu.csv", k);
-      EXPECT_EQ(test::finite_data_rows(dir / "histories" / name), 64u) << o.name << " " << name;
+      EXPECT_EQ(finite_rows(dir / "histories" / name), 64u) << o.name << " " << name;
     }
     EXPECT_GT(s.noise[g].max_oaspl_db, 40.0) << o.name;
     // 18 source frames per revolution (20 deg steps) and 2 blades: BPF harmonics up to 18 / 2 /

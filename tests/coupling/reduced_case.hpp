@@ -4,10 +4,8 @@
 // the third, free wake from then on, trim and checkpoints every revolution, small microphone
 // groups.
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -70,24 +68,6 @@ inline std::size_t columns_of(const std::filesystem::path& csv) {
 
 inline std::vector<double> all_rows(const std::filesystem::path& csv) {
   return earlier_rows(csv, columns_of(csv), 1e300);
-}
-
-// Data rows of a CSV file whose header may follow '#' comment lines; every cell must be a
-// finite number, else 0 rows.
-inline std::size_t finite_data_rows(const std::filesystem::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
-  }
-  std::size_t rows = 0;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ','))
-      if (!std::isfinite(std::stod(cell))) return 0;
-    ++rows;
-  }
-  return rows;
 }
 
 }  // namespace rw::coupling::test
