@@ -54,6 +54,13 @@ struct SectionStructure {
   double torsion_damping_ratio = 0.02;
 };
 
+// The unsteady part of the section pitching moment. lattice: the moment of the panels' pressure
+// jumps about the quarter chord less the steady one of the mean line (thin-airfoil theory), so
+// that chordwise load changes the lift alone does not show (blade-vortex interaction, pitch rate,
+// plunge acceleration) reach the beam; theodorsen: the non-circulatory pitch-rate moment of a
+// thin section, -pi rho b^3 V dtheta/dt; none: the table's moment alone.
+enum class UnsteadyMoment { lattice, theodorsen, none };
+
 struct Rotor {
   int blades = 0;
   double radius = 0.0;          // m
@@ -62,9 +69,9 @@ struct Rotor {
   double precone = 0.0;         // rad
   double pitch_axis = 0.25;     // chord fraction of the pitch (reference) axis from the leading edge
   double aerodynamic_centre = 0.25;  // chord fraction; the reader accepts the quarter chord only
-  // The sections' non-circulatory moment of their pitch rate about the quarter chord (Theodorsen):
-  // the tables give steady moments, the panels' loads are applied at the quarter chord.
-  bool pitch_rate_moment = true;
+  // What the sections' quarter-chord moment adds to the table's steady one (the panels' loads are
+  // applied at the quarter chord): see UnsteadyMoment.
+  UnsteadyMoment unsteady_moment = UnsteadyMoment::lattice;
   double hinge_offset = 0.0;    // m, structural root (clamp) radius for a hingeless blade
   BladeStations stations;
   std::vector<AirfoilSpec> airfoils;

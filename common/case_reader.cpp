@@ -171,8 +171,11 @@ Rotor read_rotor(MapReader& root, const std::filesystem::path& case_dir) {
   out.pitch_axis = r.number("pitch_axis", unit::chord, in_range(0.0, 1.0), 0.25);
   out.aerodynamic_centre = r.number("aerodynamic_centre", unit::chord, in_range(0.0, 1.0), 0.25);
   out.hinge_offset = r.number("hinge_offset", unit::m, non_negative(), 0.0);
-  out.pitch_rate_moment =
-      r.choice("unsteady_pitching_moment", {"theodorsen", "none"}, "theodorsen") == "theodorsen";
+  const std::string moment =
+      r.choice("unsteady_pitching_moment", {"lattice", "theodorsen", "none"}, "lattice");
+  out.unsteady_moment = moment == "lattice"      ? UnsteadyMoment::lattice
+                        : moment == "theodorsen" ? UnsteadyMoment::theodorsen
+                                                 : UnsteadyMoment::none;
   read_airfoils(r, case_dir, out);
   read_blade(r, out);
   read_structure(r, out);

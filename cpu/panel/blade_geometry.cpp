@@ -8,10 +8,6 @@
 #include "cpu/panel/spacing.hpp"
 
 namespace rw::panel {
-namespace {
-
-
-}  // namespace
 
 Vec3 rotate_about(const Vec3& e, double a, const Vec3& v) {
   // Rodrigues: v cos a + (e x v) sin a + e (e . v)(1 - cos a).
@@ -58,6 +54,8 @@ BladeGeometry::BladeGeometry(const Rotor& rotor, const Discretisation& disc)
   const std::vector<double> s = node_distribution(disc.spanwise_spacing, m_ns);
   m_xc = node_distribution(
       disc.chordwise_spacing == Spacing::uniform ? Spacing::uniform : Spacing::cosine, m_nc);
+  for (const CamberLine& line : m_lines)
+    m_line_moment.push_back(line.lattice_quarter_chord_moment(m_xc));
   m_r.resize(m_ns + 1);
   m_chord.resize(m_ns + 1);
   m_twist.resize(m_ns + 1);
@@ -103,6 +101,13 @@ double BladeGeometry::zero_lift_angle(double r) const {
   double w = 0.0;
   airfoil_weights(r, a, b, w);
   return (1.0 - w) * m_lines[a].zero_lift_angle() + w * m_lines[b].zero_lift_angle();
+}
+
+double BladeGeometry::camber_moment(double r) const {
+  int a = 0, b = 0;
+  double w = 0.0;
+  airfoil_weights(r, a, b, w);
+  return (1.0 - w) * m_line_moment[a] + w * m_line_moment[b];
 }
 
 void BladeGeometry::build(double pitch_rad, double pitch_rate_rad_s,

@@ -43,6 +43,9 @@ class BladeGeometry {
   void airfoil_weights(double r, int& a, int& b, double& w) const;
   // Zero-lift angle (rad) of the mean line at radius r (blended like the camber).
   double zero_lift_angle(double r) const;
+  // Steady quarter-chord moment coefficient of the mean line at radius r on this lattice's
+  // chordwise panels (CamberLine::lattice_quarter_chord_moment), blended alike.
+  double camber_moment(double r) const;
 
   // Node positions (m) and velocities relative to the rotating blade frame (m/s: pitch rate and
   // elastic motion) in B, for pitch angle theta (rad) at the bearing and its rate (rad/s).
@@ -55,7 +58,8 @@ class BladeGeometry {
   int m_nc = 0, m_ns = 0, m_sense = 1;
   double m_precone = 0.0, m_pitch_axis = 0.25;
   std::vector<double> m_r, m_xc, m_chord, m_twist, m_sweep;
-  std::vector<double> m_camber;  // z/c at node (i, j), index as the nodes
+  std::vector<double> m_camber;       // z/c at node (i, j), index as the nodes
+  std::vector<double> m_line_moment;  // per mean line, see camber_moment
   std::vector<double> m_station_r;
   std::vector<int> m_station_airfoil;  // index into m_lines per station
   std::vector<CamberLine> m_lines;     // per case airfoil

@@ -1,5 +1,6 @@
 #include "cpu/panel/camber_line.hpp"
 
+#include <Eigen/Dense>
 #include <cctype>
 #include <cmath>
 
@@ -33,6 +34,7 @@ constexpr FiveDigitRow kFiveDigit[] = {
 CamberLine::CamberLine(const std::string& designation) : m_designation(designation) {
   parse(designation);
   m_zero_lift_angle = integrate_zero_lift_angle();
+  m_quarter_chord_moment = integrate_quarter_chord_moment();
 }
 
 void CamberLine::parse(const std::string& designation) {
@@ -126,6 +128,52 @@ double CamberLine::integrate_zero_lift_angle() const {
     sum += slope(0.5 * (1.0 - std::cos(th))) * (std::cos(th) - 1.0);
   }
   return -sum * (pi / n) / pi;
+}
+
+double CamberLine::integrate_quarter_chord_moment() const {
+  // Same rule as the zero-lift angle.
+  constexpr int n = 4000;
+  double a1 = 0.0, a2 = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double th = (k + 0.5) * pi / n;
+    const double dz = slope(0.5 * (1.0 - std::cos(th)));
+    a1 += dz * std::cos(th);
+    a2 += dz * std::cos(2.0 * th);
+  }
+  const double scale = (2.0 / pi) * (pi / n);
+  return 0.25 * pi * (a2 - a1) * scale;
+}
+
+double CamberLine::lattice_quarter_chord_moment(const std::vector<double>& xc) const {
+  // Unit chord and speed along +x, z up; circulations counter-clockwise positive.
+  const int n = static_cast<int>(xc.size()) - 1;
+  std::vector<double> vx(n), vz(n), cx(n), cz(n), nx(n), nz(n);
+  for (int i = 0; i < n; ++i) {
+    const double x0 = xc[i], z0 = z(x0), dx = xc[i + 1] - x0, dz = z(xc[i + 1]) - z0;
+    const double len = std::hypot(dx, dz);
+    vx[i] = x0 + 0.25 * dx, vz[i] = z0 + 0.25 * dz;
+    cx[i] = x0 + 0.75 * dx, cz[i] = z0 + 0.75 * dz;
+    nx[i] = -dz / len, nz[i] = dx / len;
+  }
+  Eigen::MatrixXd a(n, n);
+  Eigen::VectorXd rhs(n);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      const double rx = cx[i] - vx[k], rz = cz[i] - vz[k];
+      const double r2 = rx * rx + rz * rz;
+      a(i, k) = (-rz * nx[i] + rx * nz[i]) / (2.0 * pi * r2);
+    }
+    rhs(i) = -nx[i];
+  }
+  const Eigen::VectorXd gamma = a.partialPivLu().solve(rhs);
+  // Kutta-Joukowski force rho V x Gamma (lift -rho V Gamma along z), taken along the panel normal
+  // as the lattice's loads are; nose-up moment about the quarter chord, rho = 1.
+  double m = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double fn = -gamma(k) * nz[k];
+    m += (vz[k] * nx[k] - (vx[k] - 0.25) * nz[k]) * fn;
+  }
+  return 2.0 * m;
 }
 
 }  // namespace rw::panel

@@ -182,17 +182,18 @@ void RotorSolver::compute_loads(const std::vector<Vec3>& wake_velocity,
   flow.blade_frame_omega = m_kinematics.omega_vector();
   flow.density = m_case.operating.density;
   flow.speed_of_sound = m_case.operating.speed_of_sound;
-  flow.pitch_rate_moment = m_case.rotor.pitch_rate_moment;
+  flow.unsteady_moment = m_case.rotor.unsteady_moment;
   std::size_t off = 0;
+  std::vector<Vec3> first_moment;
   for (int b = 0; b < blades(); ++b) {
     const SurfacePanels& s = m_surface[b];
     std::vector<Vec3> q(s.panels());
     for (int p = 0; p < s.panels(); ++p)
       q[p] = u_inf + wake_velocity[off + p] + ustrip[off + p] - s.body_vel[p];
     pressure_jumps(s, m_gamma.data() + off, dgdt.data() + off, q.data(), m_case.operating.density,
-                   m_dp[b]);
-    panel::section_loads(s, m_geometry, m_dp[b], m_gamma.data() + off, flow, m_polars.get(),
-                         m_sections[b]);
+                   m_dp[b], first_moment);
+    panel::section_loads(s, m_geometry, m_dp[b], first_moment, m_gamma.data() + off, flow,
+                         m_polars.get(), m_sections[b]);
     off += s.panels();
   }
 }

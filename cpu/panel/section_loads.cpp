@@ -38,26 +38,34 @@ void side_segment_forces(const SurfacePanels& s, const double* gamma, const Vec3
       }
     }
 }
+
+Vec3 ring_centre(const std::array<Vec3, 4>& c) { return (c[0] + c[1] + c[2] + c[3]) * 0.25; }
 }  // namespace
 
 void pressure_jumps(const SurfacePanels& s, const double* gamma, const double* dgamma_dt,
-                    const Vec3* q, double rho, std::vector<double>& dp) {
+                    const Vec3* q, double rho, std::vector<double>& dp,
+                    std::vector<Vec3>& first_moment) {
   dp.assign(s.panels(), 0.0);
+  first_moment.assign(s.panels(), Vec3{});
   std::vector<Vec3> side;
   side_segment_forces(s, gamma, q, side);
   for (int j = 0; j < s.ns; ++j)
     for (int i = 0; i < s.nc; ++i) {
       const int p = j * s.nc + i;
       const auto c = s.ring_corners(p);
+      const Vec3& n = s.normal[p];
       // Bound segment: the ring's leading segment, shared with the trailing segment of ring i-1.
       const double g_c = i > 0 ? gamma[p - 1] : 0.0;
-      const Vec3 f = cross(q[p], c[1] - c[0]) * (gamma[p] - g_c) + side[p];
-      dp[p] = rho * (dot(f, s.normal[p]) / s.area[p] + dgamma_dt[p]);
+      const double bound = rho * dot(cross(q[p], c[1] - c[0]), n) * (gamma[p] - g_c);
+      const double rest = rho * (dot(side[p], n) + dgamma_dt[p] * s.area[p]);
+      dp[p] = (bound + rest) / s.area[p];
+      first_moment[p] = (c[0] + c[1]) * (0.5 * bound) + ring_centre(c) * rest;
     }
 }
 
 void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::vector<double>& dp,
-                   const double* gamma, const SectionConditions& flow, const SectionPolars* polars,
+                   const std::vector<Vec3>& first_moment, const double* gamma,
+                   const SectionConditions& flow, const SectionPolars* polars,
                    std::vector<SectionLoad>& out) {
   out.assign(s.ns, SectionLoad{});
   const double rho = flow.density;
@@ -111,12 +119,19 @@ void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::ve
     const Vec3 wte = vte - cross(flow.blade_frame_omega, te);
     L.pitch_rate = dot(wle - wte, nc) / norm(te - le);
     const double qdyn = 0.5 * rho * L.speed * L.speed;
-    Vec3 f{};
+    // Strip force and its moment about the quarter chord (the exchange acts at the ring's centre,
+    // where its side segments are).
+    Vec3 f{}, m{};
     for (int i = 0; i < s.nc; ++i) {
       const int p = j * s.nc + i;
-      f += s.normal[p] * (dp[p] * s.area[p] - rho * dot(exchange[p], s.normal[p]));
+      const double fp = dp[p] * s.area[p], fx = rho * dot(exchange[p], s.normal[p]);
+      f += s.normal[p] * (fp - fx);
+      const Vec3 arm =
+          first_moment[p] - L.position * fp - (ring_centre(s.ring_corners(p)) - L.position) * fx;
+      m += cross(arm, s.normal[p]);
     }
     f = f / L.width;
+    const double m_nose_up = sg * dot(m, es) / L.width;
     const double fn = dot(f, nc), fc = dot(f, tc);
     if (qdyn <= 0.0 || L.chord <= 0.0) continue;
     // Effective angle of attack implied by the potential normal force through the thin-airfoil
@@ -131,12 +146,26 @@ void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::ve
     const double cd = polars ? polars->cd(L.r, L.alpha_eff, L.mach) : 0.0;
     L.cm = polars ? polars->cm(L.r, L.alpha_eff, L.mach) : 0.0;
     // The loads above act at the quarter chord, where the circulatory lift of a pitching and
-    // plunging section acts at any frequency (Theodorsen). Its non-circulatory loads leave a
-    // moment about that point, -pi rho b^2 (V b dtheta/dt + b/2 d2h/dt2 + 3/8 b^2 d2theta/dt2):
-    // the tables, being steady, hold none of it. The rate term is the pitch damping that the
-    // blades' torsion modes get from the air; the two acceleration terms (added inertia of
-    // 3 pi/128 rho c^4, under 3 % of the HART II sections' polar inertia) are left out.
-    if (flow.pitch_rate_moment) L.cm -= 0.25 * pi * L.chord * L.pitch_rate / L.speed;
+    // plunging section acts at any frequency (Theodorsen). What the tables, being steady, leave
+    // out is the moment of the chordwise loading that is not the steady one:
+    // - lattice: the pressure jumps' own moment about the quarter chord, less the mean line's
+    //   steady moment (which the table holds, with the viscous part). It holds the non-
+    //   circulatory moment -pi rho b^2 (V b dtheta/dt + b/2 d2h/dt2 + 3/8 b^2 d2theta/dt2),
+    //   the pitch damping the blades' torsion modes get from the air, and the moment of the
+    //   chordwise gradient of a passing vortex's downwash (blade-vortex interaction);
+    // - theodorsen: the rate term alone (the two acceleration terms, an added inertia of
+    //   3 pi/128 rho c^4, are under 3 % of the HART II sections' polar inertia).
+    switch (flow.unsteady_moment) {
+      case UnsteadyMoment::lattice:
+        L.cm_unsteady = m_nose_up / (qdyn * L.chord * L.chord) - g.camber_moment(L.r);
+        break;
+      case UnsteadyMoment::theodorsen:
+        L.cm_unsteady = -0.25 * pi * L.chord * L.pitch_rate / L.speed;
+        break;
+      case UnsteadyMoment::none:
+        break;
+    }
+    L.cm += L.cm_unsteady;
     L.dD_dr = qdyn * L.chord * cd;
     L.dM_dr = qdyn * L.chord * L.chord * L.cm;
     L.cl = L.dL_dr / (qdyn * L.chord);

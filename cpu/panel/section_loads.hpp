@@ -6,6 +6,7 @@
 // number (the paper, sec. 2.3: potential lift from the panels, viscous drag and moment from C81).
 #include <vector>
 
+#include "common/case_model.hpp"
 #include "common/vec3.hpp"
 #include "cpu/panel/blade_geometry.hpp"
 #include "cpu/panel/surface_panels.hpp"
@@ -32,9 +33,13 @@ class SectionPolars {
 // segment's force is shared by its two panels in proportion to their spanwise widths, and a free
 // edge's (root, tip) belongs wholly to its panel, so that the panel forces add up to the
 // lattice's total force (see section_loads.cpp).
-// gamma, dgamma_dt: this blade's nc * ns values.
+// gamma, dgamma_dt: this blade's nc * ns values. first_moment: where on the panel its normal
+// force dp * area acts, as that force's first moment sum_k x_k F_k (N m, hub frame) over its parts:
+// the bound segment's Kutta-Joukowski force at the segment's middle, the side segments' and the
+// dGamma/dt term's (pressure uniform over the ring) at the ring's centre.
 void pressure_jumps(const SurfacePanels& s, const double* gamma, const double* dgamma_dt,
-                    const Vec3* q, double rho, std::vector<double>& dp);
+                    const Vec3* q, double rho, std::vector<double>& dp,
+                    std::vector<Vec3>& first_moment);
 
 struct SectionLoad {
   double r = 0.0;      // m, strip mid-span radius
@@ -42,19 +47,20 @@ struct SectionLoad {
   double width = 0.0;  // m, spanwise width of the strip
   double dL_dr = 0.0;  // N/m, lift normal to the effective inflow
   double dD_dr = 0.0;  // N/m, profile drag from the table, along the effective inflow
-  double dM_dr = 0.0;  // N m/m, quarter-chord moment (table and pitch rate), nose up positive
+  double dM_dr = 0.0;  // N m/m, quarter-chord moment (table and unsteady part), nose up positive
   double cn = 0.0;     // normal force coefficient (normal to the chord)
-  double cm = 0.0;
-  double cn_m2 = 0.0;       // cn * Mach^2
-  double cl = 0.0;          // lift coefficient
-  double alpha_eff = 0.0;   // rad
-  double mach = 0.0;        // from the kinematic velocity normal to the span
-  double speed = 0.0;       // m/s, same velocity
-  double pitch_rate = 0.0;  // rad/s, of the chord line relative to the blade frame, nose up
-  double gamma = 0.0;       // m^2/s, bound circulation (trailing-edge ring strength)
-  Vec3 position;            // quarter-chord point, hub frame
-  Vec3 force;               // N/m, hub frame
-  Vec3 moment;              // N m/m, hub frame
+  double cm = 0.0;     // the table's and the unsteady part (cm_unsteady)
+  double cm_unsteady = 0.0;  // what SectionConditions::unsteady_moment adds
+  double cn_m2 = 0.0;        // cn * Mach^2
+  double cl = 0.0;           // lift coefficient
+  double alpha_eff = 0.0;    // rad
+  double mach = 0.0;         // from the kinematic velocity normal to the span
+  double speed = 0.0;        // m/s, same velocity
+  double pitch_rate = 0.0;   // rad/s, of the chord line relative to the blade frame, nose up
+  double gamma = 0.0;        // m^2/s, bound circulation (trailing-edge ring strength)
+  Vec3 position;             // quarter-chord point, hub frame
+  Vec3 force;                // N/m, hub frame
+  Vec3 moment;               // N m/m, hub frame
 };
 
 // The flow and the frame the section loads are found in.
@@ -64,9 +70,8 @@ struct SectionConditions {
   // pitch rate is their chord line's rotation relative to it.
   Vec3 blade_frame_omega;
   double density = 1.225, speed_of_sound = 340.3;
-  // Add each section's non-circulatory moment of its pitch rate about the quarter chord,
-  // Theodorsen's -pi rho b^3 V dtheta/dt (b the half chord), to the table's steady moment.
-  bool pitch_rate_moment = true;
+  // What is added to the table's steady quarter-chord moment (common/case_model.hpp).
+  UnsteadyMoment unsteady_moment = UnsteadyMoment::lattice;
 };
 
 // Section loads of every strip from the panel pressure jumps, as loads of annular sections: less
@@ -74,7 +79,8 @@ struct SectionConditions {
 // (section_loads.cpp says why). polars may be null (potential lift only: drag and the table's
 // moment zero).
 void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::vector<double>& dp,
-                   const double* gamma, const SectionConditions& flow, const SectionPolars* polars,
+                   const std::vector<Vec3>& first_moment, const double* gamma,
+                   const SectionConditions& flow, const SectionPolars* polars,
                    std::vector<SectionLoad>& out);
 
 }  // namespace rw::panel

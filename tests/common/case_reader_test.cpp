@@ -151,16 +151,20 @@ TEST(CaseReader, LagDampingRatioDefaultsRangeAndResolvedEntry) {
   }
 }
 
-// The sections' pitch-rate moment: on unless the case says none; a misspelt choice is named.
-TEST(CaseReader, UnsteadyPitchingMomentDefaultsToTheodorsen) {
+// The sections' unsteady moment: the lattice's unless the case says otherwise; a misspelt choice
+// is named with the choices.
+TEST(CaseReader, UnsteadyPitchingMomentDefaultsToTheLattice) {
   const auto on = write_temp("prm_default.yaml", minimal_case());
-  EXPECT_TRUE(read_case(on.string()).data.rotor.pitch_rate_moment);
+  EXPECT_EQ(read_case(on.string()).data.rotor.unsteady_moment, UnsteadyMoment::lattice);
+  const auto th =
+      write_temp("prm_theodorsen.yaml", minimal_case("  unsteady_pitching_moment: theodorsen\n"));
+  EXPECT_EQ(read_case(th.string()).data.rotor.unsteady_moment, UnsteadyMoment::theodorsen);
   const auto off = write_temp("prm_none.yaml", minimal_case("  unsteady_pitching_moment: none\n"));
-  EXPECT_FALSE(read_case(off.string()).data.rotor.pitch_rate_moment);
+  EXPECT_EQ(read_case(off.string()).data.rotor.unsteady_moment, UnsteadyMoment::none);
   const auto bad =
       write_temp("prm_bad.yaml", minimal_case("  unsteady_pitching_moment: theodorsn\n"));
   expect_error<InputError>([&] { read_case(bad.string()); },
-                           {"prm_bad.yaml:", "rotor.unsteady_pitching_moment", "theodorsen"});
+                           {"prm_bad.yaml:", "rotor.unsteady_pitching_moment", "lattice"});
 }
 
 // The loads act at the quarter chord, the tables' moment point: any other aerodynamic centre is

@@ -21,9 +21,9 @@ namespace {
 // The reduced HART II blade pair in hover (no free stream, no shaft tilt, no cyclic, no trim)
 // under the prescribed wake: after the load ramp ends the loads are steady, and what the ramp's
 // end set ringing is the blades' free response.
-Case hover(double step_deg, double torsion_damping, double gj_scale, bool pitch_rate_moment) {
+Case hover(double step_deg, double torsion_damping, double gj_scale, UnsteadyMoment moment) {
   Case c = test::reduced_hart2(2.0);
-  c.rotor.pitch_rate_moment = pitch_rate_moment;
+  c.rotor.unsteady_moment = moment;
   c.acoustics.enabled = false;
   c.operating.free_stream = 0.0;
   c.operating.shaft_angle = 0.0;
@@ -77,9 +77,15 @@ Fit damped_fit(const std::vector<double>& t, const std::vector<double>& x, doubl
   return best;
 }
 
+const char* moment_name(UnsteadyMoment m) {
+  return m == UnsteadyMoment::lattice      ? "lattice"
+         : m == UnsteadyMoment::theodorsen ? "theodorsen"
+                                           : "none";
+}
+
 Fit torsion_decay(double step_deg, double torsion_damping, double gj_scale = 1.0,
-                  bool pitch_rate_moment = false) {
-  const Case c = hover(step_deg, torsion_damping, gj_scale, pitch_rate_moment);
+                  UnsteadyMoment moment = UnsteadyMoment::none) {
+  const Case c = hover(step_deg, torsion_damping, gj_scale, moment);
   AeroelasticSolver s(c, Backend::cpu);
   const int n = static_cast<int>(c.schedule.revolutions * s.steps_per_revolution());
   const int first = s.steps_per_revolution() + s.steps_per_revolution() / 12;
@@ -94,10 +100,10 @@ Fit torsion_decay(double step_deg, double torsion_damping, double gj_scale = 1.0
   Fit f = damped_fit(t, x, omega0);
   f.dt = s.dt();
   std::printf(
-      "[ info ] step %.1f deg, zeta_s %.2f, GJ x %.2f, pitch-rate moment %s: %.3f/rev, "
+      "[ info ] step %.1f deg, zeta_s %.2f, GJ x %.2f, unsteady moment %s: %.3f/rev, "
       "zeta %.5f\n",
-      step_deg, torsion_damping, gj_scale, pitch_rate_moment ? "on" : "off",
-      f.omega / c.operating.omega, f.zeta());
+      step_deg, torsion_damping, gj_scale, moment_name(moment), f.omega / c.operating.omega,
+      f.zeta());
   return f;
 }
 
@@ -118,10 +124,13 @@ double bdf2_damping(double w_dt) {
 // with the moment against -0.0046 without, 0.150 added, 0.85 of the estimate. Bounds 0.75 and
 // 1.05 of it: the estimate takes the structural mode shape alone, while the coupled mode also
 // moves in flap, which this moment does not damp, and a mode this damped is fitted over its
-// first few cycles.
+// first few cycles. (The lattice's own moment, the cases' default, holds the same term; its free
+// decay here is masked by the moment of the returning tip vortices, so SectionMoment.* checks it
+// against Theodorsen on a prescribed pitch oscillation instead.)
 TEST(CouplingTimeStep, PitchRateMomentGivesTheTorsionModeTheodorsensDamping) {
-  const Case c = hover(2.0, 0.0, 1.0, true);
-  const Fit on = torsion_decay(2.0, 0.0, 1.0, true), off = torsion_decay(2.0, 0.0);
+  const Case c = hover(2.0, 0.0, 1.0, UnsteadyMoment::theodorsen);
+  const Fit on = torsion_decay(2.0, 0.0, 1.0, UnsteadyMoment::theodorsen),
+            off = torsion_decay(2.0, 0.0);
   const SectionStructure& st = *c.rotor.structure;
   const double r0 = c.rotor.hinge_offset, R = c.rotor.radius, chord = c.rotor.stations.chord[0];
   double aero = 0.0, inertia = 0.0;
@@ -145,7 +154,7 @@ TEST(CouplingTimeStep, PitchRateMomentGivesTheTorsionModeTheodorsensDamping) {
   EXPECT_LT(added, 1.05 * estimate);
 }
 
-// The tests below leave the pitch-rate moment off: they measure the smaller terms that decide a
+// The tests below leave the unsteady moment off: they measure the smaller terms that decide a
 // torsion mode near neutral.
 // Without structural damping the coupled model leaves this mode (5.9/rev) at -0.66 % of critical
 // once the scheme's own damping is taken off; at 2 and 1 deg that is 0.21 and 0.03 %, and what

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/error.hpp"
 #include "common/units.hpp"
@@ -18,10 +19,37 @@ TEST(CamberLine, Naca2412ZeroLiftAngleFromThinAirfoilTheory) {
   EXPECT_NEAR(to_deg(CamberLine("2412").zero_lift_angle()), -2.077, 0.002);
 }
 
+TEST(CamberLine, Naca2412QuarterChordMomentFromThinAirfoilTheory) {
+  // Same example: cm_c/4 = (pi/4)(A2 - A1) = -0.053, printed to 2 significant digits: tolerance
+  // half a unit of the last digit.
+  EXPECT_NEAR(CamberLine("2412").quarter_chord_moment(), -0.053, 0.0005);
+}
+
+TEST(CamberLine, LatticeMomentTendsToThinAirfoilTheory) {
+  // The two-dimensional vortex lattice of the mean line converges on the thin-airfoil moment as
+  // its cosine-spaced panels get finer; its error at the blades' 8 to 10 panels (0.002 for NACA
+  // 2412) is what the section loads subtract along with the lattice's moment. Bounds: under
+  // 0.0025 at 8 panels, shrinking with every doubling, under 0.0003 at 256.
+  const CamberLine c("2412");
+  double last = 1.0;
+  for (const int n : {8, 16, 32, 64, 128, 256}) {
+    const double error =
+        std::abs(c.lattice_quarter_chord_moment(node_distribution(Spacing::cosine, n)) -
+                 c.quarter_chord_moment());
+    std::printf("[ info ] %d panels: lattice cm_c/4 error %.5f\n", n, error);
+    EXPECT_LT(error, n == 8 ? 0.0025 : last);
+    last = error;
+  }
+  EXPECT_LT(last, 0.0003);
+  EXPECT_EQ(CamberLine("0012").lattice_quarter_chord_moment(node_distribution(Spacing::cosine, 8)),
+            0.0);
+}
+
 TEST(CamberLine, SymmetricSectionHasNoCamber) {
   const CamberLine c("0012");
   for (double x : {0.0, 0.3, 1.0}) EXPECT_EQ(c.z(x), 0.0);
   EXPECT_EQ(c.zero_lift_angle(), 0.0);
+  EXPECT_EQ(c.quarter_chord_moment(), 0.0);
 }
 
 TEST(CamberLine, Naca23012MaximumCamberAndPosition) {

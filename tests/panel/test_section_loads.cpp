@@ -47,11 +47,11 @@ struct Blade {
     }
     zero.assign(gamma.size(), 0.0);
   }
-  SectionConditions conditions(bool pitch_rate_moment) const {
+  SectionConditions conditions(UnsteadyMoment moment) const {
     SectionConditions c;
     c.blade_frame_omega = omega;
     c.density = kRho;
-    c.pitch_rate_moment = pitch_rate_moment;
+    c.unsteady_moment = moment;
     return c;
   }
   // Relative velocity of the rotation at the collocation points, plus a uniform extra flow.
@@ -63,7 +63,8 @@ struct Blade {
   // Total normal force (N) of the pressure jumps along the blade's mean normal.
   double normal_force(const std::vector<Vec3>& q) const {
     std::vector<double> dp;
-    pressure_jumps(s, gamma.data(), zero.data(), q.data(), kRho, dp);
+    std::vector<Vec3> m;
+    pressure_jumps(s, gamma.data(), zero.data(), q.data(), kRho, dp, m);
     double f = 0.0;
     for (int p = 0; p < s.panels(); ++p) f += dp[p] * s.area[p] * s.normal[p].z;
     return f;
@@ -111,9 +112,10 @@ TEST(SectionLoads, AnnularSectionsCarryTheBoundVortexForce) {
   const Blade b;
   const std::vector<Vec3> q = b.relative_flow({});
   std::vector<double> dp;
-  pressure_jumps(b.s, b.gamma.data(), b.zero.data(), q.data(), kRho, dp);
+  std::vector<Vec3> m;
+  pressure_jumps(b.s, b.gamma.data(), b.zero.data(), q.data(), kRho, dp, m);
   std::vector<SectionLoad> L;
-  section_loads(b.s, b.g, dp, b.gamma.data(), b.conditions(false), nullptr, L);
+  section_loads(b.s, b.g, dp, m, b.gamma.data(), b.conditions(UnsteadyMoment::none), nullptr, L);
   double total = 0.0, lattice = 0.0;
   for (int j = 0; j < b.s.ns; ++j) {
     // Normal force per unit span back from the effective angle (cn = 2 pi alpha_eff).
@@ -146,10 +148,13 @@ TEST(SectionLoads, PitchRateMomentIsTheodorsensAboutTheQuarterChord) {
     const Blade b(rate, 5.0);
     const std::vector<Vec3> q = b.relative_flow({});
     std::vector<double> dp;
-    pressure_jumps(b.s, b.gamma.data(), b.zero.data(), q.data(), kRho, dp);
+    std::vector<Vec3> m;
+    pressure_jumps(b.s, b.gamma.data(), b.zero.data(), q.data(), kRho, dp, m);
     std::vector<SectionLoad> with, without;
-    section_loads(b.s, b.g, dp, b.gamma.data(), b.conditions(true), nullptr, with);
-    section_loads(b.s, b.g, dp, b.gamma.data(), b.conditions(false), nullptr, without);
+    section_loads(b.s, b.g, dp, m, b.gamma.data(), b.conditions(UnsteadyMoment::theodorsen),
+                  nullptr, with);
+    section_loads(b.s, b.g, dp, m, b.gamma.data(), b.conditions(UnsteadyMoment::none), nullptr,
+                  without);
     for (int j = 0; j < b.s.ns; ++j) {
       EXPECT_NEAR(with[j].pitch_rate, rate, 1e-9) << "strip " << j;
       const double expected = -0.25 * pi * with[j].chord * rate / with[j].speed;
