@@ -55,10 +55,11 @@ struct SectionStructure {
 };
 
 // The unsteady part of the section pitching moment. lattice: the moment of the panels' pressure
-// jumps about the quarter chord less the steady one of the mean line (thin-airfoil theory), so
-// that chordwise load changes the lift alone does not show (blade-vortex interaction, pitch rate,
-// plunge acceleration) reach the beam; theodorsen: the non-circulatory pitch-rate moment of a
-// thin section, -pi rho b^3 V dtheta/dt; none: the table's moment alone.
+// jumps about the quarter chord less the steady one of the mean line on the same chordwise panels
+// (which the table holds), so that chordwise load changes the lift alone does not show (blade-
+// vortex interaction, pitch rate, plunge acceleration) reach the beam; theodorsen: the non-
+// circulatory pitch-rate moment of a thin section, -pi rho b^3 V dtheta/dt; none: the table's
+// moment alone.
 enum class UnsteadyMoment { lattice, theodorsen, none };
 
 struct Rotor {

@@ -153,8 +153,8 @@ void section_loads(const SurfacePanels& s, const BladeGeometry& g, const std::ve
     //   circulatory moment -pi rho b^2 (V b dtheta/dt + b/2 d2h/dt2 + 3/8 b^2 d2theta/dt2),
     //   the pitch damping the blades' torsion modes get from the air, and the moment of the
     //   chordwise gradient of a passing vortex's downwash (blade-vortex interaction);
-    // - theodorsen: the rate term alone (the two acceleration terms, an added inertia of
-    //   3 pi/128 rho c^4, are under 3 % of the HART II sections' polar inertia).
+    // - theodorsen: the rate term alone (the pitch acceleration's added inertia, 3 pi/128 rho c^4,
+    //   is under 3 % of the HART II sections' polar inertia; the plunge term is left out too).
     switch (flow.unsteady_moment) {
       case UnsteadyMoment::lattice:
         L.cm_unsteady = m_nose_up / (qdyn * L.chord * L.chord) - g.camber_moment(L.r);
