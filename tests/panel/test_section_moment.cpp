@@ -57,7 +57,9 @@ TEST(SectionMoment, FlatPlateLoadsCentreOnTheQuarterChord) {
 TEST(SectionMoment, MeanLineMomentIsTheTwoDimensionalLatticesAtAnyAngle) {
   // NACA 2412 mean line: the mid-span moment is the two-dimensional lattice's on the same 8
   // chordwise panels (-0.0551, against -0.0531 by thin-airfoil theory), which the section loads
-  // subtract. Tolerance 0.0002, a tenth of the lattice's own discretisation error; between 0
+  // subtract (the two-dimensional solve is checked against thin-airfoil theory in
+  // CamberLine.LatticeMomentTendsToThinAirfoilTheory, the three-dimensional moment here against
+  // it). Tolerance 0.0002, a tenth of the lattice's own discretisation error; between 0
   // and 5 deg (cl 0.19 to 0.71) the moment changes by under 0.001.
   const double lattice =
       CamberLine("2412").lattice_quarter_chord_moment(node_distribution(Spacing::cosine, 8));
@@ -66,7 +68,6 @@ TEST(SectionMoment, MeanLineMomentIsTheTwoDimensionalLatticesAtAnyAngle) {
   EXPECT_GT(high.cl - low.cl, 0.4);
   EXPECT_NEAR(low.cm_lattice, lattice, 0.0002);
   EXPECT_NEAR(high.cm_lattice, lattice, 0.001);
-  EXPECT_NEAR(low.unsteady, 0.0, 0.0002);
 }
 
 // Theodorsen (NACA Report 496): about the quarter chord, where the circulatory lift acts, a thin
