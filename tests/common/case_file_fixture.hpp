@@ -6,12 +6,12 @@
 #include <fstream>
 #include <string>
 
+#include "tests/scratch_dir.hpp"
+
 namespace rw::test {
 
 inline std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "rotorwake_tests";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
+  const auto path = scratch_root() / name;
   std::ofstream(path) << text;
   return path;
 }

@@ -3,9 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "common/error.hpp"
-#include <sstream>
+#include "tests/scratch_dir.hpp"
 
 namespace rw {
 namespace {
@@ -18,7 +19,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 TEST(RunDirectory, SummaryIsRewrittenWithStatusAndNoPartialFilesRemain) {
-  const auto dir = std::filesystem::temp_directory_path() / "rotorwake_tests" / "run_dir";
+  const auto dir = test::scratch_root() / "run_dir";
   std::filesystem::remove_all(dir);
   RunDirectory run(dir);
   run.summary()["case"] = "x";

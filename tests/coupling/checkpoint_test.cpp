@@ -6,15 +6,12 @@
 #include <fstream>
 
 #include "common/error.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace rw::coupling {
 namespace {
 
-std::string temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "rotorwake_tests";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string temp(const std::string& name) { return (test::scratch_root() / name).string(); }
 
 Checkpoint sample() {
   Checkpoint cp;

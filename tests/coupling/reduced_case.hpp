@@ -12,6 +12,7 @@
 #include "common/case_reader.hpp"
 #include "common/units.hpp"
 #include "cpu/coupling/coupled_io.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace rw::coupling::test {
 
@@ -54,7 +55,7 @@ inline Case reduced_hart2(double revolutions) {
 }
 
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("rw_coupled_" + name);
+  const std::filesystem::path d = rw::test::scratch_root() / ("coupled_" + name);
   std::filesystem::remove_all(d);
   return d;
 }
