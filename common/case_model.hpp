@@ -100,6 +100,16 @@ struct TrimTarget {
   double pitch_moment = 0.0;  // N m
   double tolerance = 0.01;    // relative on thrust; moments to tolerance * thrust * radius
   int max_iterations = 10;
+  // Revolutions over which the controls move to each update (3 tau^2 - 2 tau^3). An update at
+  // once is an impulse in the pitch rate, which the lattice's pitching moment passes to the
+  // torsion mode (a +1.75 deg tip torsion kick at 1 deg steps in the reduced HART II case).
+  double move_revolutions = 0.25;
+  // Revolutions of free wake after which the trim takes up its updates again. The trim is met in
+  // the prescribed early wake and the controls held; the free wake then moves the rotor off its
+  // target (HART II at 4 deg steps: 3110 N and hub moments -309 / -382 N m against 3300 N and
+  // 0 / 0), and the last revolution would be an untrimmed rotor. Longer than the free wake runs:
+  // the controls stay as the prescribed wake left them.
+  double free_wake_retrim_after = 2.0;
 };
 
 struct Operating {

@@ -10,8 +10,9 @@ namespace {
 
 constexpr int kLoadValues = 12;  // force and moment, dead, components in a, per element
 // Version of the checkpoint's content (2: panel solver state saved directly, no re-seat data;
-// 3: the prescribed early wake's inflow thrust; 4: the last transferred loads).
-constexpr int kCheckpointFormat = 4;
+// 3: the prescribed early wake's inflow thrust; 4: the last transferred loads; 5: a move of the
+// controls under way).
+constexpr int kCheckpointFormat = 5;
 
 void put_particles(Checkpoint& cp, const std::string& key, const particles::ParticleArrays& a) {
   cp.put(key + ".x", std::span<const float>(a.x));
@@ -61,9 +62,14 @@ void put_aero_state(Checkpoint& cp, const panel::RotorSolverState& s) {
   const std::vector<double> e = flatten(s.strip_end), m = flatten(s.markers);
   cp.put("aero.strip_end", std::span<const double>(e));
   cp.put("aero.markers", std::span<const double>(m));
+  const PitchControl& a = s.control_move.from;
+  const std::vector<double> move{a.collective, a.cyclic_cos, a.cyclic_sin, s.control_move.start,
+                                 s.control_move.duration};
+  cp.put("aero.control_move", std::span<const double>(move));
 }
 
-panel::RotorSolverState get_aero_state(const Checkpoint& cp) {
+// `pitch`: the case's controls; a move's starting ones share their higher harmonics.
+panel::RotorSolverState get_aero_state(const Checkpoint& cp, const PitchControl& pitch) {
   panel::RotorSolverState s;
   const std::vector<double>& clock = cp.f64("aero.clock");
   if (clock.size() != 4) throw InputError("checkpoint: aero.clock of unexpected size");
@@ -75,6 +81,14 @@ panel::RotorSolverState get_aero_state(const Checkpoint& cp) {
   s.gamma_prev = cp.f64("aero.gamma_prev");
   s.strip_end = points(cp.f64("aero.strip_end"));
   s.markers = points(cp.f64("aero.markers"));
+  const std::vector<double>& move = cp.f64("aero.control_move");
+  if (move.size() != 5) throw InputError("checkpoint: aero.control_move of unexpected size");
+  s.control_move.from = pitch;
+  s.control_move.from.collective = move[0];
+  s.control_move.from.cyclic_cos = move[1];
+  s.control_move.from.cyclic_sin = move[2];
+  s.control_move.start = move[3];
+  s.control_move.duration = move[4];
   return s;
 }
 
@@ -186,7 +200,7 @@ void AeroelasticSolver::restore(const Checkpoint& cp) {
   for (int b = 0; b < nb && steps > 0; ++b) m_transferred[b] = load_values(transferred, k, ne);
   unflatten(cp.f64("deflections"), m_defl);
   for (int b = 0; b < nb; ++b) m_aero->set_deflections(b, m_defl[b]);
-  m_aero->set_state(get_aero_state(cp));
+  m_aero->set_state(get_aero_state(cp, m_case.operating.pitch));
   m_aero->wake()->clear();
   const particles::ParticleArrays w = get_particles(cp, "wake");
   if (w.size() > 0) m_aero->wake()->append(w.view());

@@ -191,9 +191,13 @@ void AeroelasticSolver::set_controls(const TrimControls& u) {
   p.collective = u.collective;
   p.cyclic_cos = u.cyclic_cos;
   p.cyclic_sin = u.cyclic_sin;
-  // The beams take the bearing pitch of the new controls at their next step (beam_step), and the
-  // deflections of time() keep the old pitch: the mesh of the next step is the one the beams left.
-  m_aero->set_pitch(p);
+  // The move starts at time(): the deflections of time() keep the old pitch, so the mesh of the
+  // next step is the one the beams left, and the beams follow the move from their next step on
+  // (beam_step).
+  const double move_s = m_case.operating.trim ? m_case.operating.trim->move_revolutions * 2.0 * pi /
+                                                    m_case.operating.omega
+                                              : 0.0;
+  m_aero->set_pitch(p, move_s);
 }
 
 }  // namespace rw::coupling

@@ -90,7 +90,8 @@ class AeroelasticSolver {
 
   // One coupled time step (steps 1-4 above).
   void advance();
-  // New pitch controls from the next step on, for the panels and the beams' bearing pitch.
+  // New pitch controls for the panels and the beams' bearing pitch, reached over the case's
+  // operating.trim.move_revolutions from time() (at once without a trim target).
   void set_controls(const TrimControls& controls);
 
   int steps() const { return m_steps; }

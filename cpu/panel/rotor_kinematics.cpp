@@ -23,35 +23,75 @@ double RotorKinematics::azimuth(int blade, double t) const {
   return m_psi0 + m_omega * t + 2.0 * pi * blade / m_blades;
 }
 
-double RotorKinematics::ramp(double t, double* rate) const {
+namespace {
+
+// 3 tau^2 - 2 tau^3 over [start, start + duration], 0 before and 1 after; rate in 1/s.
+double smooth_step(double t, double start, double duration, double* rate) {
   *rate = 0.0;
-  if (!(m_ramp_s > 0.0) || t >= m_ramp_s) return 1.0;
-  const double tau = std::max(t, 0.0) / m_ramp_s;
-  *rate = 6.0 * tau * (1.0 - tau) / m_ramp_s;
+  if (!(duration > 0.0) || t >= start + duration) return 1.0;
+  const double tau = std::max(t - start, 0.0) / duration;
+  *rate = 6.0 * tau * (1.0 - tau) / duration;
   return tau * tau * (3.0 - 2.0 * tau);
 }
 
-double RotorKinematics::pitch(double psi, double t) const {
-  double rate;
-  return ramp(t, &rate) * unramped_pitch(psi);
-}
-
-double RotorKinematics::unramped_pitch(double psi) const {
-  double th =
-      m_pitch.collective + m_pitch.cyclic_cos * std::cos(psi) + m_pitch.cyclic_sin * std::sin(psi);
-  for (const PitchHarmonic& h : m_pitch.higher_harmonics)
+double theta(const PitchControl& p, double psi) {
+  double th = p.collective + p.cyclic_cos * std::cos(psi) + p.cyclic_sin * std::sin(psi);
+  for (const PitchHarmonic& h : p.higher_harmonics)
     th += h.cosine * std::cos(h.order * psi) + h.sine * std::sin(h.order * psi);
   return th;
 }
 
-double RotorKinematics::pitch_rate(double psi, double t) const {
-  // d(s theta)/dt = s'(t) theta + s d(theta)/d(psi) Omega.
-  double rate;
-  const double s = ramp(t, &rate);
-  double d = -m_pitch.cyclic_cos * std::sin(psi) + m_pitch.cyclic_sin * std::cos(psi);
-  for (const PitchHarmonic& h : m_pitch.higher_harmonics)
+double dtheta_dpsi(const PitchControl& p, double psi) {
+  double d = -p.cyclic_cos * std::sin(psi) + p.cyclic_sin * std::cos(psi);
+  for (const PitchHarmonic& h : p.higher_harmonics)
     d += h.order * (-h.cosine * std::sin(h.order * psi) + h.sine * std::cos(h.order * psi));
-  return rate * unramped_pitch(psi) + s * d * m_omega;
+  return d;
+}
+
+}  // namespace
+
+double RotorKinematics::ramp(double t, double* rate) const {
+  return smooth_step(t, 0.0, m_ramp_s, rate);
+}
+
+double RotorKinematics::move_weight(double t, double* rate) const {
+  return smooth_step(t, m_move.start, m_move.duration, rate);
+}
+
+void RotorKinematics::move_controls(const PitchControl& to, double t, double duration_s) {
+  // The controls in force at t start the new move; a move under way ends there.
+  double rate;
+  const double w = move_weight(t, &rate);
+  PitchControl now = m_pitch;
+  if (w < 1.0) {
+    const PitchControl& a = m_move.from;
+    now.collective = a.collective + w * (m_pitch.collective - a.collective);
+    now.cyclic_cos = a.cyclic_cos + w * (m_pitch.cyclic_cos - a.cyclic_cos);
+    now.cyclic_sin = a.cyclic_sin + w * (m_pitch.cyclic_sin - a.cyclic_sin);
+  }
+  m_move = ControlMove{now, t, duration_s};
+  m_pitch = to;
+}
+
+double RotorKinematics::pitch(double psi, double t) const {
+  double rate;
+  const double s = ramp(t, &rate), w = move_weight(t, &rate);
+  const double b = theta(m_pitch, psi);
+  if (w >= 1.0) return s * b;
+  // a + w (b - a): a move to the controls in force changes no bit.
+  const double a = theta(m_move.from, psi);
+  return s * (a + w * (b - a));
+}
+
+double RotorKinematics::pitch_rate(double psi, double t) const {
+  // d(s theta)/dt = s'(t) theta + s (dtheta/dt at fixed psi + dtheta/dpsi Omega), theta blending
+  // the move's two controls by its weight w(t).
+  double ds, dw;
+  const double s = ramp(t, &ds), w = move_weight(t, &dw);
+  const double b = theta(m_pitch, psi), db = dtheta_dpsi(m_pitch, psi);
+  if (w >= 1.0) return ds * b + s * db * m_omega;
+  const double a = theta(m_move.from, psi), da = dtheta_dpsi(m_move.from, psi);
+  return ds * (a + w * (b - a)) + s * (dw * (b - a) + (da + w * (db - da)) * m_omega);
 }
 
 Vec3 RotorKinematics::to_hub(const Vec3& b, double psi) const {

@@ -26,6 +26,20 @@ class RotorKinematics {
   // the ramp's wake: the bound circulation grows smoothly instead of jumping in the first step.
   double pitch(double psi, double t) const;
   double pitch_rate(double psi, double t) const;
+
+  // A move of the controls: from `from` at time start (s) to the case's over duration (s), along
+  // the start ramp's curve. A step at once puts a Dirac in the pitch rate; the loads' dGamma/dt
+  // and the lattice's pitching moment see it as an impulse that rings the torsion mode.
+  struct ControlMove {
+    PitchControl from;
+    double start = 0.0, duration = 0.0;  // s; duration 0: no move under way
+  };
+  // Moves the controls to `to`, from those in force at time t, over duration_s (0: at once).
+  void move_controls(const PitchControl& to, double t, double duration_s);
+  const ControlMove& control_move() const { return m_move; }
+  // Takes up a move saved from another instance whose target is this one's controls.
+  void resume_control_move(const ControlMove& move) { m_move = move; }
+  const PitchControl& controls() const { return m_pitch; }
   Vec3 free_stream() const { return m_free_stream; }  // m/s, hub frame
   // Blade frame B at azimuth psi -> hub frame (rotation about z by sense * psi).
   Vec3 to_hub(const Vec3& b, double psi) const;
@@ -37,9 +51,11 @@ class RotorKinematics {
   double m_omega = 0.0, m_psi0 = 0.0;
   double m_ramp_s = 0.0;  // pitch ramp duration, s (0: none)
   double ramp(double t, double* rate) const;
-  double unramped_pitch(double psi) const;
+  // Weight of the target controls against the move's starting ones at time t, and its rate.
+  double move_weight(double t, double* rate) const;
   int m_blades = 1;
-  PitchControl m_pitch;
+  PitchControl m_pitch;  // the target, in force once a move is over
+  ControlMove m_move;
   Vec3 m_free_stream;
 };
 

@@ -227,10 +227,10 @@ void RotorSolver::solve_steady(double wake_length_m) {
 
 namespace rw::panel {
 
-void RotorSolver::set_pitch(const PitchControl& pitch) {
+void RotorSolver::set_pitch(const PitchControl& pitch, double move_s) {
   m_next.ready = false;
   m_case.operating.pitch = pitch;
-  m_kinematics = RotorKinematics(m_case, m_options.initial_azimuth);
+  m_kinematics.move_controls(pitch, m_time, move_s);
 }
 
 RotorSolverState RotorSolver::state() const {
@@ -241,6 +241,7 @@ RotorSolverState RotorSolver::state() const {
   s.gamma = m_gamma;
   s.gamma_prev = m_gamma_prev;
   s.has_markers = m_near.has_markers();
+  s.control_move = m_kinematics.control_move();
   for (int b = 0; b < blades(); ++b) {
     const auto& e = m_near.strip_end(b);
     s.strip_end.insert(s.strip_end.end(), e.begin(), e.end());
@@ -266,6 +267,7 @@ void RotorSolver::set_state(const RotorSolverState& s) {
   m_steps = s.steps;
   m_gamma = s.gamma;
   m_gamma_prev = s.gamma_prev;
+  m_kinematics.resume_control_move(s.control_move);
   if (!s.has_markers) return;
   // The near wake is rebuilt through its own interface, which offers no setter: a strip of zero
   // length on the saved far edges puts them back exactly (x + 0 = x); a release on them leaves the

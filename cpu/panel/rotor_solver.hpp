@@ -46,6 +46,7 @@ struct RotorSolverState {
   bool has_markers = false;
   std::vector<Vec3> strip_end;  // strip far edges (the pending line's nodes), ns + 1 a blade
   std::vector<Vec3> markers;    // convected markers, same layout
+  RotorKinematics::ControlMove control_move;  // a move of the controls under way, if any
 };
 
 struct RotorLoads {
@@ -79,10 +80,10 @@ class RotorSolver {
   // Spanwise node radii (m) at which deflections are given.
   const std::vector<double>& node_radius() const { return m_geometry.node_radius(); }
   void set_deflections(int blade, std::span<const StationDeflection> deflections);
-  // New pitch controls from the next step on. The kinematics are rebuilt with the same time
-  // origin; everything else (strengths, strip, pending line, markers, particles, time) is kept,
-  // so the next step continues the same solution under the new controls.
-  void set_pitch(const PitchControl& pitch);
+  // New pitch controls, reached over move_s seconds from time() (RotorKinematics::move_controls;
+  // 0: from the next step on). Everything else (strengths, strip, pending line, markers,
+  // particles, time) is kept, so the next step continues the same solution under the new controls.
+  void set_pitch(const PitchControl& pitch, double move_s = 0.0);
   // From the next step on, a prescribed-transport wake: the particles move with the free stream
   // plus `inflow` (m/s, hub frame) and the blades' field, without their mutual induction or the
   // relaxation; the blades still see every particle. nullopt: the free wake (the default).

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -63,10 +64,11 @@ void expect_identical(const std::vector<Snapshot>& a, const std::vector<Snapshot
 
 // A trim update with the controls already flown changes nothing: the panel solver keeps its
 // state (bitwise, where the former re-seat moved the thrust by 0.9 %); the uninterrupted
-// reference is the same solver without the update. A changed collective takes effect at the next
-// step, in the panels' and the beams' pitch.
+// reference is the same solver without the update. A changed collective, moved at once, takes
+// effect at the next step, in the panels' and the beams' pitch.
 TEST(AeroelasticSolver, TrimUpdateKeepsThePanelState) {
-  const Case c = quiet_case();
+  Case c = quiet_case();
+  c.operating.trim->move_revolutions = 0.0;
   AeroelasticSolver ref(c, Backend::cpu), same(c, Backend::cpu), up(c, Backend::cpu);
   run_on(ref, kBefore);
   run_on(same, kBefore);
@@ -94,14 +96,19 @@ TEST(AeroelasticSolver, TrimUpdateKeepsThePanelState) {
 // Checkpoint after a few steps (mid-revolution, mid-ramp), restored into a fresh solver: the
 // next steps equal those of the uninterrupted solver bitwise (strengths, pending line, markers,
 // particles, clock and beams all come back; nothing is re-primed).
-void expect_restore_continues(const Case& c) {
+// `before` runs on the reference before the checkpoint (default: kBefore steps).
+void expect_restore_continues(const Case& c,
+                              const std::function<void(AeroelasticSolver&)>& before = {}) {
   AeroelasticSolver ref(c, Backend::cpu);
-  run_on(ref, kBefore);
+  if (before)
+    before(ref);
+  else
+    run_on(ref, kBefore);
   Checkpoint cp;
   ref.save(cp);
   AeroelasticSolver back(c, Backend::cpu);
   back.restore(cp);
-  EXPECT_EQ(back.steps(), kBefore);
+  EXPECT_EQ(back.steps(), ref.steps());
   EXPECT_EQ(back.time(), ref.time());
   expect_identical(run_on(ref, kAfter), run_on(back, kAfter));
 }
@@ -113,6 +120,21 @@ TEST(AeroelasticSolver, RestoreContinuesBitwise) {
     c.discretisation.linear_load_extrapolation = linear;
     expect_restore_continues(c);
   }
+}
+
+// A checkpoint taken while the controls move to a trim update (a quarter revolution, 4.5 steps
+// here) restores the move: the restored solver flies the rest of it as the uninterrupted one.
+TEST(AeroelasticSolver, RestoreInTheMiddleOfAControlMoveContinuesBitwise) {
+  const Case c = quiet_case();
+  ASSERT_GT(c.operating.trim->move_revolutions, 0.0);
+  expect_restore_continues(c, [](AeroelasticSolver& s) {
+    run_on(s, kBefore);
+    TrimControls u = s.controls();
+    u.collective += to_rad(1.0);
+    u.cyclic_sin -= to_rad(0.5);
+    s.set_controls(u);
+    run_on(s, 2);
+  });
 }
 
 // discretisation.load_extrapolation: linear. The beams receive 2 F_n - F_n-1 of the loads the
@@ -216,12 +238,13 @@ TEST(AeroelasticSolver, LagDampingRatioComesFromTheCase) {
 }
 
 // Torsion damping, like the lag's: 2 % of critical by default; its mode is the lowest with most
-// of its motion in torsion. For this blade (GJ 250 N m^2, polar inertia 6.23e-4 kg m, 1.56 m from the root
-// cutout) a clamped uniform shaft has (pi / 2L) sqrt(GJ / I11) = 638 rad/s, and rotation adds the
-// propeller moment, sqrt(638^2 + Omega^2) = 647 rad/s (Omega 109.12 rad/s); within 3 % with five
-// elements. At the first step the three runs share their state: the beam starts at rest while the
-// bearing already turns with the cyclic, so it twists at minus the pitch rate against it, and the
-// applied twisting moments differ by 2 zeta omega I11 times that rate: linear in zeta to rounding.
+// of its motion in torsion. For this blade (GJ 250 N m^2, polar inertia 6.23e-4 kg m, 1.56 m from
+// the root cutout) a clamped uniform shaft has (pi / 2L) sqrt(GJ / I11) = 638 rad/s, and rotation
+// adds the propeller moment, sqrt(638^2 + Omega^2) = 647 rad/s (Omega 109.12 rad/s); within 3 %
+// with five elements. At the first step the three runs share their state: the beam starts at rest
+// while the bearing already turns with the cyclic, so it twists at minus the pitch rate against it,
+// and the applied twisting moments differ by 2 zeta omega I11 times that rate: linear in zeta to
+// rounding.
 TEST(AeroelasticSolver, TorsionDampingRatioComesFromTheCase) {
   EXPECT_EQ(quiet_case().rotor.structure->torsion_damping_ratio, 0.02);
   const auto solvers = at_ratios(&SectionStructure::torsion_damping_ratio);

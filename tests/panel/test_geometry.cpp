@@ -72,8 +72,8 @@ TEST(RotorKinematics, PitchHarmonicsAndRate) {
               1e-15);
   // Rate by central differences in time (psi = Omega t): step 1e-6 rad, error ~1e-10.
   const double h = 1e-6;
-  EXPECT_NEAR(k.pitch_rate(psi, t), (k.pitch(psi + h, t) - k.pitch(psi - h, t)) / (2 * h) * k.omega(),
-              1e-7);
+  EXPECT_NEAR(k.pitch_rate(psi, t),
+              (k.pitch(psi + h, t) - k.pitch(psi - h, t)) / (2 * h) * k.omega(), 1e-7);
   EXPECT_NEAR(k.azimuth(1, 0.0), pi, 1e-15);  // two blades, 180 deg apart
 }
 
@@ -97,6 +97,46 @@ TEST(RotorKinematics, PitchRampStartsFromZeroSmoothly) {
     const auto f = [&](double s) { return k.pitch(k.azimuth(0, s), s); };
     EXPECT_NEAR(k.pitch_rate(k.azimuth(0, t), t), (f(t + h) - f(t - h)) / (2 * h), 1e-7) << t;
   }
+}
+
+// A move of the controls (a trim update) follows the start ramp's curve from the controls in
+// force: it starts with their pitch and rate (no jump in either), is half way at half time, ends
+// on the target, and its rate is the derivative of its pitch. A second move, begun half way,
+// starts from where the first had got to.
+TEST(RotorKinematics, ControlMoveIsSmoothFromTheControlsInForce) {
+  Case c = hover_case();
+  c.operating.pitch = PitchControl{0.1, 0.02, -0.03, {{2, 0.004, -0.002}}};
+  RotorKinematics k(c, 0.0);
+  const RotorKinematics before = k;
+  const double T = 2.0 * pi / k.omega(), t0 = 1.3 * T, d = 0.25 * T;
+  PitchControl to = c.operating.pitch;
+  to.collective = 0.12;
+  to.cyclic_sin = -0.01;
+  k.move_controls(to, t0, d);
+  const auto theta = [](const PitchControl& p, double psi) {
+    return p.collective + p.cyclic_cos * std::cos(psi) + p.cyclic_sin * std::sin(psi) +
+           0.004 * std::cos(2 * psi) - 0.002 * std::sin(2 * psi);
+  };
+  for (const double psi : {0.3, 2.0}) {
+    EXPECT_EQ(k.pitch(psi, t0), before.pitch(psi, t0));
+    EXPECT_EQ(k.pitch_rate(psi, t0), before.pitch_rate(psi, t0));
+    EXPECT_NEAR(k.pitch(psi, t0 + 0.5 * d), 0.5 * (theta(c.operating.pitch, psi) + theta(to, psi)),
+                1e-15);
+    EXPECT_NEAR(k.pitch(psi, t0 + d), theta(to, psi), 1e-15);
+    // After the move, only the rotation through the target's harmonics is left in the rate.
+    const double dpsi = -to.cyclic_cos * std::sin(psi) + to.cyclic_sin * std::cos(psi) -
+                        0.008 * std::sin(2 * psi) - 0.004 * std::cos(2 * psi);
+    EXPECT_NEAR(k.pitch_rate(psi, t0 + d), dpsi * k.omega(), 1e-12);
+  }
+  const auto f = [&](double s) { return k.pitch(k.azimuth(0, s), s); };
+  for (const double t : {t0 + 0.1 * d, t0 + 0.5 * d, t0 + 0.9 * d}) {
+    const double h = 1e-7 * T;
+    EXPECT_NEAR(k.pitch_rate(k.azimuth(0, t), t), (f(t + h) - f(t - h)) / (2 * h), 1e-7) << t;
+  }
+  RotorKinematics again = k;
+  again.move_controls(c.operating.pitch, t0 + 0.5 * d, d);
+  EXPECT_NEAR(again.pitch(0.3, t0 + 0.5 * d), k.pitch(0.3, t0 + 0.5 * d), 1e-15);
+  EXPECT_NEAR(again.pitch(0.3, t0 + 1.5 * d), theta(c.operating.pitch, 0.3), 1e-15);
 }
 
 TEST(RotorKinematics, ForwardFlightFreeStreamWithShaftTilt) {
