@@ -108,6 +108,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
   double advance_s = 0.0;
+  panel::RotorLoads last_mean;  // of the last whole revolution
   const auto loop_start = Clock::now();
   for (; step < total; ++step) {
     std::vector<TipDeflection> tips(nb);
@@ -164,6 +165,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     const std::size_t sig_len = sig.size();
     const panel::RotorLoads mean = panel::mean_loads(rev_loads);
     panel::put_means(mean, sum);
+    last_mean = mean;
     const auto [fmin, fmax] = std::minmax_element(flap0.begin(), flap0.end());
     sum.tip_flap_p2p_m = *fmax - *fmin;
     sum.tip_flap_mean_m = 0.0;
@@ -179,10 +181,17 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     torsion0.clear();
 
     const bool ramp_done = s.ramp_factor(step + 1) >= 1.0;
-    // Once trimmed, the controls are held. Trimming on in the free wake fed its scatter from one
-    // revolution to the next (hub moments +-300 N m at 4 deg steps in HART II, against a 66 N m
-    // tolerance) into the controls: three updates took the cyclic from 1.46 to -0.73 deg.
-    if (trim && ramp_done && !trim->converged() &&
+    // No update after the last revolution: the summary's controls are those it flew.
+    const bool done = step + 1 >= total;
+    // Once trimmed, the controls are held until the free wake has settled for
+    // operating.trim.free_wake_retrim_after revolutions; from then on every revolution is
+    // checked against the target and updated when off it. Updates in the free wake's first
+    // revolutions fed its transient (hub moments +-300 N m from one revolution to the next at
+    // 4 deg steps in HART II, against a 66 N m tolerance) into the controls.
+    const bool retrim =
+        trim && s.free_wake_active(step) &&
+        rev - c.schedule.wake_start_revolution >= c.operating.trim->free_wake_retrim_after - 1e-9;
+    if (trim && ramp_done && !done && (!trim->converged() || retrim) &&
         static_cast<int>(trim->history().size()) < c.operating.trim->max_iterations) {
       const RotorResponse resp = response_of(mean);
       const TrimControls next = trim->update(resp);
@@ -194,7 +203,6 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
                            resp.thrust, resp.roll_moment, resp.pitch_moment, rec.residual});
       if (!trim->converged()) s.set_controls(next);
     }
-    const bool done = step + 1 >= total;
     const bool stop = c.schedule.periodicity_tolerance > 0.0 && monitor.periodic() && ramp_done &&
                       s.free_wake_active(step) && (!trim || trim->converged());
     if (cp_every > 0 && rev % cp_every == 0 && !done && !stop) {
@@ -219,6 +227,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   if (trim) {
     sum.trimmed = trim->converged();
     sum.trim_history = trim->history();
+    sum.last_residual = trim->scaled_residual(response_of(last_mean));
   }
   sum.controls = s.controls();
   sum.steps = step;

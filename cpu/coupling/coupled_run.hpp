@@ -48,16 +48,19 @@ struct CoupledRunSummary {
   // azimuths) per revolution from the second on; periodic when the tolerance was met.
   std::vector<double> periodicity_changes;
   bool periodic = false;
-  // Trim.
+  // Trim. The controls are held once trimmed, and the free wake that follows moves the rotor off
+  // its target: last_residual is the trim's scaled residual (TrimController::scaled_residual,
+  // below 1: within tolerance) of the last revolution's means.
   bool trimmed = false;
+  double last_residual = 0.0;
   std::vector<TrimRecord> trim_history;
   TrimControls controls;
   int steps = 0, start_step = 0;  // start_step > 0 after a restart
   double revolutions = 0.0;
   std::size_t particles = 0;
-  std::size_t crossings = 0;  // particles put back on their side of a blade, since the (re)start
-  std::size_t merged = 0;     // particles removed by far-wake merging, since the (re)start
-  int factorisations = 0;     // of the panel system, since the (re)start
+  std::size_t crossings = 0;   // particles put back on their side of a blade, since the (re)start
+  std::size_t merged = 0;      // particles removed by far-wake merging, since the (re)start
+  int factorisations = 0;      // of the panel system, since the (re)start
   long solver_iterations = 0;  // GMRES iterations of the panel system (PanelSystem)
   std::vector<acoustics::NoiseSummary> noise;
   std::string noise_error;  // why the noise of the last revolution could not be computed, if so

@@ -26,7 +26,12 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   const double res = scaled_residual(measured);
   m_history.push_back({int(m_history.size()), m_controls, measured, res});
   if (res < 1.0) {
+    // The response at the controls held from here on: a later update (the trim taken up again
+    // under the free wake) starts its secant from it, not from a step the model change made.
     m_converged = true;
+    m_prev_x = x;
+    m_prev_f = f;
+    m_have_previous = true;
     return m_controls;
   }
   m_converged = false;

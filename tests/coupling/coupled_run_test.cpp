@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -115,6 +116,15 @@ TEST(CoupledRun, ReducedHart2RampsBecomesPeriodicAndWritesEverything) {
   EXPECT_GT(s.cq, 0.0);
   EXPECT_NEAR(s.cp, s.cq, 1e-12 * s.cq);
   EXPECT_GT(s.thrust_N, 300.0);
+  // The trim's residual of the last revolution, from those means: the thrust relative to its
+  // target, the moments to the tolerance's share of thrust times radius, over the tolerance.
+  const TrimTarget& tt = *c.operating.trim;
+  const double scale = tt.thrust * c.rotor.radius;
+  const double residual = std::max({std::abs(s.thrust_N - tt.thrust) / tt.thrust,
+                                    std::abs(s.hub_moment_N_m[0] - tt.roll_moment) / scale,
+                                    std::abs(s.hub_moment_N_m[1] - tt.pitch_moment) / scale}) /
+                          tt.tolerance;
+  EXPECT_NEAR(s.last_residual, residual, 1e-12 * residual);
   // Flap relative to the 2.5 deg precone line: thrust (~830 N a blade) cones the blade to about
   // T (2/3 R) / (m Omega^2 R^3 / 3) = 2.1 deg, so the tip sits about (2.1 - 2.5) deg x 1.56 m
   // = -0.011 m below it, give or take the flexible root and the 1/rev flapping.
@@ -139,6 +149,36 @@ TEST(CoupledRun, ReducedHelinoise1333BecomesPeriodicAndWritesEverything) {
   // 3) = 2.1 deg x 1.56 m = 0.06 m, less the flexible root's share.
   EXPECT_GT(s.tip_flap_mean_m, 0.01);
   EXPECT_LT(s.tip_flap_mean_m, 0.1);
+}
+
+// The trim met under the prescribed wake, the free wake then moves the rotor off its target; the
+// trim taken up again after a revolution of free wake brings the last revolution back towards it.
+// Held, the controls stay where the prescribed wake left them.
+TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
+  Case c = reduced_hart2(8.0);
+  c.acoustics.enabled = false;
+  c.schedule.wake_start_revolution = 5.0;
+  c.operating.trim->tolerance = 0.05;
+  const auto run = [&](double retrim_after, const std::string& name) {
+    c.operating.trim->free_wake_retrim_after = retrim_after;
+    return run_coupled(c, Backend::cpu, fresh_dir(name));
+  };
+  const CoupledRunSummary held = run(100.0, "trim_held"), again = run(1.0, "trim_again");
+  for (const auto* r : {&held, &again})
+    std::printf("[ info ] %s: %zu updates, last residual %.2f, thrust %.0f N, Mx %.0f, My %.0f\n",
+                r == &held ? "held" : "again", r->trim_history.size(), r->last_residual,
+                r->thrust_N, r->hub_moment_N_m[0], r->hub_moment_N_m[1]);
+  // Measured: met at revolution 5 (the last prescribed one) with residual 0.70; held, the last
+  // revolution reads 0.93 (thrust 1727 N against 1650); taken up again, revolution 6 reads 1.03
+  // and is updated, 7 reads 0.12, and the last 0.14.
+  ASSERT_TRUE(held.trimmed);
+  const TrimControls& met = held.trim_history.back().controls;
+  EXPECT_EQ(held.controls.collective, met.collective);
+  EXPECT_EQ(held.controls.cyclic_cos, met.cyclic_cos);
+  // Revolutions 6 and 7 are checked (the last is not: no update after it).
+  EXPECT_EQ(again.trim_history.size(), held.trim_history.size() + 2);
+  EXPECT_LT(again.last_residual, 0.5 * held.last_residual);
+  EXPECT_LT(again.last_residual, 1.0);
 }
 
 // A run stopped after its checkpoint at revolution 2 and restarted from it ends where the

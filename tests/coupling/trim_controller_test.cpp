@@ -105,5 +105,38 @@ TEST(TrimController, StepWithinTheScatterLeavesThoseRows) {
   EXPECT_NE(after.row(0), before.row(0));
 }
 
+// Trimmed, the controls are held; then the rotor changes under them (the free wake replaces the
+// prescribed one): here its thrust drops 200 N and its roll moment 150 N m. The trim taken up
+// again steps from the held controls by J^-1 (target - response), the Jacobian untouched: the
+// change came without a step, so no secant holds it. It then trims the changed rotor.
+TEST(TrimController, TakenUpAgainAfterTheRotorChangedUnderHeldControls) {
+  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
+  j0(0, 0) = 6.0e4;
+  j0(1, 2) = 9.0e3;
+  j0(2, 1) = 9.0e3;
+  TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, j0, 1e-2, 6600.0);
+  TrimControls c = trim.controls();
+  for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(model(c));
+  ASSERT_TRUE(trim.converged());
+  const TrimControls held = trim.controls();
+  const Eigen::Matrix3d j_held = trim.jacobian();
+  const auto changed = [](const TrimControls& u) {
+    RotorResponse r = model(u);
+    r.thrust -= 200.0;
+    r.roll_moment -= 150.0;
+    return r;
+  };
+  const RotorResponse off = changed(held);
+  c = trim.update(off);
+  EXPECT_FALSE(trim.converged());
+  EXPECT_EQ(trim.jacobian(), j_held);
+  const Eigen::Vector3d expected =
+      held.vec() + j_held.fullPivLu().solve(Eigen::Vector3d(3300.0, 0.0, 0.0) - off.vec());
+  EXPECT_NEAR((c.vec() - expected).norm(), 0.0, 1e-12);
+  for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(changed(c));
+  ASSERT_TRUE(trim.converged());
+  EXPECT_LT(trim.scaled_residual(changed(trim.controls())), 1.0);
+}
+
 }  // namespace
 }  // namespace rw::coupling
