@@ -20,13 +20,7 @@ constexpr double kStepDeg = 2.5;
 
 // Hover under the prescribed wake, loads ramped over the first revolution: steady loads after it.
 Case hover(double move_revolutions) {
-  Case c = test::reduced_hart2(3.0);
-  c.acoustics.enabled = false;
-  c.operating.free_stream = 0.0;
-  c.operating.shaft_angle = 0.0;
-  c.operating.flight_path_angle = 0.0;
-  c.operating.pitch.cyclic_cos = 0.0;
-  c.operating.pitch.cyclic_sin = 0.0;
+  Case c = test::reduced_hart2_hover(3.0);
   c.operating.trim->move_revolutions = move_revolutions;
   c.schedule.prescribed_early_wake = true;
   c.schedule.wake_start_revolution = 2.9;

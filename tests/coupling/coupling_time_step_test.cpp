@@ -22,14 +22,8 @@ namespace {
 // under the prescribed wake: after the load ramp ends the loads are steady, and what the ramp's
 // end set ringing is the blades' free response.
 Case hover(double step_deg, double torsion_damping, double gj_scale, UnsteadyMoment moment) {
-  Case c = test::reduced_hart2(2.0);
+  Case c = test::reduced_hart2_hover(2.0);
   c.rotor.unsteady_moment = moment;
-  c.acoustics.enabled = false;
-  c.operating.free_stream = 0.0;
-  c.operating.shaft_angle = 0.0;
-  c.operating.flight_path_angle = 0.0;
-  c.operating.pitch.cyclic_cos = 0.0;
-  c.operating.pitch.cyclic_sin = 0.0;
   c.operating.trim.reset();
   c.schedule.prescribed_early_wake = true;
   c.schedule.wake_start_revolution = 1.9;

@@ -47,6 +47,18 @@ inline Case reduced_bo105(const std::string& file, double revolutions) {
   return c;
 }
 
+// The reduced HART II blade pair in hover: no free stream, shaft tilt or cyclic, no noise.
+inline Case reduced_hart2_hover(double revolutions) {
+  Case c = reduced_bo105("hart2_baseline.yaml", revolutions);
+  c.acoustics.enabled = false;
+  c.operating.free_stream = 0.0;
+  c.operating.shaft_angle = 0.0;
+  c.operating.flight_path_angle = 0.0;
+  c.operating.pitch.cyclic_cos = 0.0;
+  c.operating.pitch.cyclic_sin = 0.0;
+  return c;
+}
+
 // The HART II baseline reduced, with the microphone plane alone.
 inline Case reduced_hart2(double revolutions) {
   Case c = reduced_bo105("hart2_baseline.yaml", revolutions);

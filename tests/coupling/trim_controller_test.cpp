@@ -24,13 +24,19 @@ RotorResponse model(const TrimControls& c) {
   return {t, roll, pitch};
 }
 
+// The model's Jacobian without its cross coupling and quadratic terms, times `scale`.
+Eigen::Matrix3d main_terms(double scale) {
+  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+  j(0, 0) = scale * 6.0e4;
+  j(1, 2) = scale * 9.0e3;
+  j(2, 1) = scale * 9.0e3;
+  return j;
+}
+
 TEST(TrimController, ReachesTargetWithAPoorStartingJacobian) {
   const RotorResponse target{3300.0, 0.0, 0.0};
   // The starting Jacobian ignores the cross coupling and the quadratic term, and is 40 % low.
-  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
-  j0(0, 0) = 0.6 * 6.0e4;
-  j0(1, 2) = 0.6 * 9.0e3;
-  j0(2, 1) = 0.6 * 9.0e3;
+  const Eigen::Matrix3d j0 = main_terms(0.6);
   TrimController trim(target, {0.02, 0.0, 0.0}, j0, 1e-3, 3300.0 * 2.0);
   TrimControls c = trim.controls();
   int evaluations = 0;
@@ -60,10 +66,7 @@ TEST(TrimController, StepsAreLimited) {
 // det J_new >= 0.1 det J_old (the bound kPowellSigma) and applies only part of the correction.
 // Exact responses need no damping.
 TEST(TrimController, NoisyRevolutionCannotFlipTheJacobian) {
-  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
-  j0(0, 0) = 6.0e4;
-  j0(1, 2) = 9.0e3;
-  j0(2, 1) = 9.0e3;
+  const Eigen::Matrix3d j0 = main_terms(1.0);
   TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, j0, 1e-3, 6600.0);
   const RotorResponse first = model(trim.controls());
   const TrimControls next = trim.update(first);
@@ -87,10 +90,7 @@ TEST(TrimController, NoisyRevolutionCannotFlipTheJacobian) {
 // moments by 25 N m, less than their 66 N m, and that is a revolution's scatter, which must not
 // become their slope: their rows of J stay, the thrust row takes the secant.
 TEST(TrimController, StepWithinTheScatterLeavesThoseRows) {
-  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
-  j0(0, 0) = 6.0e4;
-  j0(1, 2) = 9.0e3;
-  j0(2, 1) = 9.0e3;
+  const Eigen::Matrix3d j0 = main_terms(1.0);
   TrimController trim({3300.0, 0.0, 0.0}, {to_rad(3.4), to_rad(1.8), to_rad(-1.4)}, j0, 1e-2,
                       6600.0, to_rad(0.06));
   RotorResponse first{3400.0, 10.0, -30.0};
@@ -110,10 +110,7 @@ TEST(TrimController, StepWithinTheScatterLeavesThoseRows) {
 // again steps from the held controls by J^-1 (target - response), the Jacobian untouched: the
 // change came without a step, so no secant holds it. It then trims the changed rotor.
 TEST(TrimController, TakenUpAgainAfterTheRotorChangedUnderHeldControls) {
-  Eigen::Matrix3d j0 = Eigen::Matrix3d::Zero();
-  j0(0, 0) = 6.0e4;
-  j0(1, 2) = 9.0e3;
-  j0(2, 1) = 9.0e3;
+  const Eigen::Matrix3d j0 = main_terms(1.0);
   TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, j0, 1e-2, 6600.0);
   TrimControls c = trim.controls();
   for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(model(c));
