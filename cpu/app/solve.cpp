@@ -88,7 +88,7 @@ void write_coupled_summary(const coupling::CoupledRunSummary& r, nlohmann::json&
   h["tip_flap_peak_to_peak_m"] = r.tip_flap_p2p_m;
   h["tip_torsion_mean_deg"] = r.tip_torsion_mean_rad / deg;
   h["trimmed"] = r.trimmed;
-  if (!r.trim_history.empty()) h["trim_residual_last_revolution"] = r.last_residual;
+  if (std::isfinite(r.last_residual)) h["trim_residual_last_revolution"] = r.last_residual;
   h["controls_deg"] = {{"collective", r.controls.collective / deg},
                        {"cyclic_cos", r.controls.cyclic_cos / deg},
                        {"cyclic_sin", r.controls.cyclic_sin / deg}};
@@ -119,28 +119,25 @@ void log_noise(RunDirectory& dir, const std::vector<acoustics::NoiseSummary>& gr
               "resolves it");
 }
 
-// The controls are held once trimmed; where the rotor has left its target by the last revolution
-// (the free wake after a trim in the prescribed one), the log says by how much.
+// Whether the last revolution, the one the results describe, is trimmed: the trim may have been
+// met in a revolution the free wake has since moved away from.
 void log_trim(RunDirectory& dir, const coupling::CoupledRunSummary& r, const TrimTarget& target) {
+  const int updates = coupling::updates_in(r.trim_history);
+  const bool met = updates < static_cast<int>(r.trim_history.size());
   char line[400];
-  if (!r.trimmed)
+  if (r.last_residual < 1.0)
     std::snprintf(line, sizeof line,
-                  "trim: not met in %zu updates; the last revolution's scaled residual is %.2f "
-                  "(1 is the tolerance)",
-                  r.trim_history.size(), r.last_residual);
-  else if (r.last_residual > 1.0)
-    std::snprintf(line, sizeof line,
-                  "trim: met in %zu updates, controls held since; the last revolution is outside "
-                  "the tolerance (scaled residual %.2f): thrust %.0f N (target %.0f), hub roll / "
-                  "pitch moments %.0f / %.0f N m (target %.0f / %.0f)",
-                  r.trim_history.size(), r.last_residual, r.thrust_N, target.thrust,
-                  r.hub_moment_N_m[0], r.hub_moment_N_m[1], target.roll_moment,
-                  target.pitch_moment);
+                  "trim: %d updates; the last revolution within the tolerance (scaled residual "
+                  "%.2f)",
+                  updates, r.last_residual);
   else
     std::snprintf(line, sizeof line,
-                  "trim: met in %zu updates; the last revolution within the tolerance (scaled "
-                  "residual %.2f)",
-                  r.trim_history.size(), r.last_residual);
+                  "trim: %d updates (%s); the last revolution is outside the tolerance (scaled "
+                  "residual %.2f): thrust %.0f N (target %.0f), hub roll / pitch moments %.0f / "
+                  "%.0f N m (target %.0f / %.0f)",
+                  updates, met ? "met before it" : "never met", r.last_residual, r.thrust_N,
+                  target.thrust, r.hub_moment_N_m[0], r.hub_moment_N_m[1], target.roll_moment,
+                  target.pitch_moment);
   dir.log(line);
 }
 
@@ -159,7 +156,7 @@ std::string solve(const LoadedCase& lc, Backend backend, RunDirectory& dir,
     progress.finish();
     write_coupled_summary(r, dir.summary());
     log_noise(dir, r.noise);
-    if (c.operating.trim && !r.trim_history.empty()) log_trim(dir, r, *c.operating.trim);
+    if (c.operating.trim && std::isfinite(r.last_residual)) log_trim(dir, r, *c.operating.trim);
     if (c.outputs.plots) {
       run_plot_script("plot_loads.py", dir.path());
       run_plot_script("plot_coupled.py", dir.path());

@@ -191,9 +191,10 @@ void AeroelasticSolver::set_controls(const TrimControls& u) {
   p.collective = u.collective;
   p.cyclic_cos = u.cyclic_cos;
   p.cyclic_sin = u.cyclic_sin;
-  // The move starts at time(): the deflections of time() keep the old pitch, so the mesh of the
-  // next step is the one the beams left, and the beams follow the move from their next step on
-  // (beam_step).
+  // A move (move_s > 0) starts at time(): the deflections of time() keep the old pitch, so the
+  // mesh of the next step is the one the beams left, and the beams follow the move from their
+  // next step on (beam_step). At once (move_s = 0), the next mesh takes the new pitch on the
+  // deflections of the old one.
   const double move_s = m_case.operating.trim ? m_case.operating.trim->move_revolutions * 2.0 * pi /
                                                     m_case.operating.omega
                                               : 0.0;

@@ -108,7 +108,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
   double advance_s = 0.0;
-  panel::RotorLoads last_mean;  // of the last whole revolution
+  std::optional<panel::RotorLoads> last_mean;  // of the last whole revolution, if one ended
   const auto loop_start = Clock::now();
   for (; step < total; ++step) {
     std::vector<TipDeflection> tips(nb);
@@ -185,14 +185,15 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     const bool done = step + 1 >= total;
     // Once trimmed, the controls are held until the free wake has settled for
     // operating.trim.free_wake_retrim_after revolutions; from then on every revolution is
-    // checked against the target and updated when off it. Updates in the free wake's first
+    // checked against the target and updated when off it (operating.trim.max_iterations counts
+    // the updates, not the checks). Updates in the free wake's first
     // revolutions fed its transient (hub moments +-300 N m from one revolution to the next at
     // 4 deg steps in HART II, against a 66 N m tolerance) into the controls.
     const bool retrim =
         trim && s.free_wake_active(step) &&
         rev - c.schedule.wake_start_revolution >= c.operating.trim->free_wake_retrim_after - 1e-9;
     if (trim && ramp_done && !done && (!trim->converged() || retrim) &&
-        static_cast<int>(trim->history().size()) < c.operating.trim->max_iterations) {
+        trim->updates() < c.operating.trim->max_iterations) {
       const RotorResponse resp = response_of(mean);
       const TrimControls next = trim->update(resp);
       trim_responses.insert(trim_responses.end(),
@@ -227,7 +228,7 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   if (trim) {
     sum.trimmed = trim->converged();
     sum.trim_history = trim->history();
-    sum.last_residual = trim->scaled_residual(response_of(last_mean));
+    if (last_mean) sum.last_residual = trim->scaled_residual(response_of(*last_mean));
   }
   sum.controls = s.controls();
   sum.steps = step;

@@ -14,6 +14,7 @@
 // rename), so the outputs read as one run. A restart into a folder that lacks one of the time
 // histories is refused before anything is written (coupled_io.hpp: check_restart_folder).
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,11 +49,13 @@ struct CoupledRunSummary {
   // azimuths) per revolution from the second on; periodic when the tolerance was met.
   std::vector<double> periodicity_changes;
   bool periodic = false;
-  // Trim. The controls are held once trimmed, and the free wake that follows moves the rotor off
-  // its target: last_residual is the trim's scaled residual (TrimController::scaled_residual,
-  // below 1: within tolerance) of the last revolution's means.
+  // Trim. A trim met in the prescribed early wake holds the controls until the free wake has run
+  // operating.trim.free_wake_retrim_after revolutions, and the free wake moves the rotor off its
+  // target meanwhile: last_residual is the trim's scaled residual (TrimController::
+  // scaled_residual, below 1: within tolerance) of the last revolution's means (NaN when no
+  // revolution ended since the start or restart).
   bool trimmed = false;
-  double last_residual = 0.0;
+  double last_residual = std::numeric_limits<double>::quiet_NaN();
   std::vector<TrimRecord> trim_history;
   TrimControls controls;
   int steps = 0, start_step = 0;  // start_step > 0 after a restart

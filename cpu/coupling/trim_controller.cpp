@@ -21,6 +21,11 @@ double TrimController::scaled_residual(const RotorResponse& r) const {
   return std::max(t, m) / m_tolerance;
 }
 
+int updates_in(const std::vector<TrimRecord>& history) {
+  return static_cast<int>(std::count_if(history.begin(), history.end(),
+                                        [](const TrimRecord& r) { return r.residual >= 1.0; }));
+}
+
 TrimControls TrimController::update(const RotorResponse& measured) {
   const Eigen::Vector3d x = m_controls.vec(), f = measured.vec();
   const double res = scaled_residual(measured);

@@ -29,6 +29,9 @@ struct TrimRecord {
   double residual;  // scaled, see TrimController::scaled_residual
 };
 
+// Control updates in a trim history: the records off the target (residual 1 or more).
+int updates_in(const std::vector<TrimRecord>& history);
+
 class TrimController {
  public:
   // jacobian: d(thrust, roll, pitch) / d(collective, cyclic_cos, cyclic_sin), SI per rad.
@@ -42,7 +45,9 @@ class TrimController {
 
   bool converged() const { return m_converged; }
   const TrimControls& controls() const { return m_controls; }
+  // Every response fed, a record each: control updates and the checks found within tolerance.
   const std::vector<TrimRecord>& history() const { return m_history; }
+  int updates() const { return updates_in(m_history); }
   const Eigen::Matrix3d& jacobian() const { return m_jacobian; }
   // Fraction of the last Broyden correction applied (1: all of it; less: Powell's damping).
   double last_damping() const { return m_last_damping; }

@@ -90,8 +90,11 @@ double RotorKinematics::pitch_rate(double psi, double t) const {
   const double s = ramp(t, &ds), w = move_weight(t, &dw);
   const double b = theta(m_pitch, psi), db = dtheta_dpsi(m_pitch, psi);
   if (w >= 1.0) return ds * b + s * db * m_omega;
+  // Summed as the settled case is, the move's own rate last: a move to the controls in force
+  // changes no bit here either.
   const double a = theta(m_move.from, psi), da = dtheta_dpsi(m_move.from, psi);
-  return ds * (a + w * (b - a)) + s * (dw * (b - a) + (da + w * (db - da)) * m_omega);
+  const double th = a + w * (b - a), dth = da + w * (db - da);
+  return ds * th + s * dth * m_omega + s * dw * (b - a);
 }
 
 Vec3 RotorKinematics::to_hub(const Vec3& b, double psi) const {

@@ -39,7 +39,6 @@ class RotorKinematics {
   const ControlMove& control_move() const { return m_move; }
   // Takes up a move saved from another instance whose target is this one's controls.
   void resume_control_move(const ControlMove& move) { m_move = move; }
-  const PitchControl& controls() const { return m_pitch; }
   Vec3 free_stream() const { return m_free_stream; }  // m/s, hub frame
   // Blade frame B at azimuth psi -> hub frame (rotation about z by sense * psi).
   Vec3 to_hub(const Vec3& b, double psi) const;

@@ -67,9 +67,11 @@ void expect_identical(const std::vector<Snapshot>& a, const std::vector<Snapshot
 // reference is the same solver without the update. A changed collective, moved at once, takes
 // effect at the next step, in the panels' and the beams' pitch.
 TEST(AeroelasticSolver, TrimUpdateKeepsThePanelState) {
-  Case c = quiet_case();
-  c.operating.trim->move_revolutions = 0.0;
-  AeroelasticSolver ref(c, Backend::cpu), same(c, Backend::cpu), up(c, Backend::cpu);
+  const Case c = quiet_case();
+  ASSERT_GT(c.operating.trim->move_revolutions, 0.0);  // the update to the same controls moves
+  Case at_once = c;
+  at_once.operating.trim->move_revolutions = 0.0;
+  AeroelasticSolver ref(c, Backend::cpu), same(c, Backend::cpu), up(at_once, Backend::cpu);
   run_on(ref, kBefore);
   run_on(same, kBefore);
   run_on(up, kBefore);

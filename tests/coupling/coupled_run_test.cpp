@@ -153,32 +153,52 @@ TEST(CoupledRun, ReducedHelinoise1333BecomesPeriodicAndWritesEverything) {
 
 // The trim met under the prescribed wake, the free wake then moves the rotor off its target; the
 // trim taken up again after a revolution of free wake brings the last revolution back towards it.
-// Held, the controls stay where the prescribed wake left them.
+// Held, the controls stay where the prescribed wake left them. A restart from the checkpoint
+// taken as an update in the free wake starts its move ends as the uninterrupted run, bitwise.
 TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   Case c = reduced_hart2(8.0);
   c.acoustics.enabled = false;
   c.schedule.wake_start_revolution = 5.0;
   c.operating.trim->tolerance = 0.05;
-  const auto run = [&](double retrim_after, const std::string& name) {
-    c.operating.trim->free_wake_retrim_after = retrim_after;
-    return run_coupled(c, Backend::cpu, fresh_dir(name));
-  };
-  const CoupledRunSummary held = run(100.0, "trim_held"), again = run(1.0, "trim_again");
+  const fs::path held_dir = fresh_dir("trim_held"), again_dir = fresh_dir("trim_again");
+  c.operating.trim->free_wake_retrim_after = 100.0;
+  const CoupledRunSummary held = run_coupled(c, Backend::cpu, held_dir);
+  c.operating.trim->free_wake_retrim_after = 1.0;
+  const CoupledRunSummary again = run_coupled(c, Backend::cpu, again_dir);
   for (const auto* r : {&held, &again})
-    std::printf("[ info ] %s: %zu updates, last residual %.2f, thrust %.0f N, Mx %.0f, My %.0f\n",
+    std::printf("[ info ] %s: %zu records, last residual %.2f, thrust %.0f N, Mx %.0f, My %.0f\n",
                 r == &held ? "held" : "again", r->trim_history.size(), r->last_residual,
                 r->thrust_N, r->hub_moment_N_m[0], r->hub_moment_N_m[1]);
   // Measured: met at revolution 5 (the last prescribed one) with residual 0.70; held, the last
   // revolution reads 0.93 (thrust 1727 N against 1650); taken up again, revolution 6 reads 1.03
   // and is updated, 7 reads 0.12, and the last 0.14.
-  ASSERT_TRUE(held.trimmed);
-  const TrimControls& met = held.trim_history.back().controls;
-  EXPECT_EQ(held.controls.collective, met.collective);
-  EXPECT_EQ(held.controls.cyclic_cos, met.cyclic_cos);
-  // Revolutions 6 and 7 are checked (the last is not: no update after it).
+  const auto first_met = [](const CoupledRunSummary& r) {
+    std::size_t k = 0;
+    while (k < r.trim_history.size() && r.trim_history[k].residual >= 1.0) ++k;
+    return k;
+  };
+  // Held: nothing after the revolution that met the trim.
+  ASSERT_LT(first_met(held), held.trim_history.size());
+  EXPECT_EQ(first_met(held) + 1, held.trim_history.size());
+  // Again: revolutions 6 and 7 checked (the last is not: no update after it).
+  EXPECT_EQ(first_met(again), first_met(held));
   EXPECT_EQ(again.trim_history.size(), held.trim_history.size() + 2);
   EXPECT_LT(again.last_residual, 0.5 * held.last_residual);
   EXPECT_LT(again.last_residual, 1.0);
+
+  // Stopped after revolution 7, whose last checkpoint is revolution 6's (written as that
+  // revolution's update starts its move), and restarted from it to the end.
+  Case seven = c;
+  seven.schedule.revolutions = 7.0;
+  const fs::path part = fresh_dir("trim_part");
+  run_coupled(seven, Backend::cpu, part);
+  fs::copy_file(part / "checkpoint.rwcp", part / "cp6.rwcp");
+  const CoupledRunSummary resumed = run_coupled(c, Backend::cpu, part, {}, part / "cp6.rwcp");
+  EXPECT_EQ(resumed.start_step, 6 * 18);
+  EXPECT_EQ(resumed.trim_history.size(), again.trim_history.size());
+  EXPECT_EQ(resumed.last_residual, again.last_residual);
+  for (const char* f : {"rotor.csv", "tip_deflection.csv", "trim.csv"})
+    EXPECT_EQ(all_rows(part / f), all_rows(again_dir / f)) << f;
 }
 
 // A run stopped after its checkpoint at revolution 2 and restarted from it ends where the
