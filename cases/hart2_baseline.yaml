@@ -50,9 +50,9 @@ operating:
     collective: 3.8
     cyclic_cos: 1.92
     cyclic_sin: -1.34
-  # Met under the prescribed early wake and held; taken up again after two revolutions of free
-  # wake (free_wake_retrim_after, default 2), each update moved in over a quarter revolution
-  # (move_revolutions, default 0.25).
+  # Met under the prescribed early wake and held (free_wake_retrim_after, unset, would take it up
+  # again in the free wake), each update moved in over a quarter revolution (move_revolutions,
+  # default 0.25).
   trim:
     thrust: 3300
     roll_moment: 0

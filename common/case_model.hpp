@@ -104,12 +104,13 @@ struct TrimTarget {
   // once is an impulse in the pitch rate, which the lattice's pitching moment passes to the
   // torsion mode (a +1.75 deg tip torsion kick at 1 deg steps in the reduced HART II case).
   double move_revolutions = 0.25;
-  // Revolutions of free wake after which the trim takes up its updates again. The trim is met in
-  // the prescribed early wake and the controls held; the free wake then moves the rotor off its
-  // target (HART II at 4 deg steps: 3110 N and hub moments -309 / -382 N m against 3300 N and
-  // 0 / 0), and the last revolution would be an untrimmed rotor. Longer than the free wake runs:
-  // the controls stay as the prescribed wake left them.
-  double free_wake_retrim_after = 2.0;
+  // Revolutions of free wake after which a trim met in the prescribed early wake takes up its
+  // updates again (unset: the controls stay as that trim left them). The free wake moves the
+  // rotor off its target (HART II at 4 deg steps: 3110 N and hub moments -309 / -382 N m against
+  // 3300 N and 0 / 0), but in the case's five free revolutions its wake is still growing, and
+  // the updates chase that: at 2 the hub moments swung from -323 / -377 to +5 / +175 to
+  // -256 / +255 N m in three updates (perf/README.md, "Trim in the free wake").
+  std::optional<double> free_wake_retrim_after;
 };
 
 struct Operating {

@@ -229,8 +229,9 @@ Operating read_operating(MapReader& root) {
     tt.tolerance = t.number("tolerance", unit::none, in_open_range(0.0, 1.0), 0.01);
     tt.max_iterations = t.integer("max_iterations", 1, 100, 10);
     tt.move_revolutions = t.number("move_revolutions", unit::rev, in_range(0.0, 1.0), 0.25);
-    tt.free_wake_retrim_after =
-        t.number("free_wake_retrim_after", unit::rev, in_range(0.0, 1000.0), 2.0);
+    if (t.has("free_wake_retrim_after"))
+      tt.free_wake_retrim_after =
+          t.number("free_wake_retrim_after", unit::rev, in_range(0.0, 1000.0));
     t.finish();
     op.trim = tt;
   }

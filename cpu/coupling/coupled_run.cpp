@@ -183,15 +183,14 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     const bool ramp_done = s.ramp_factor(step + 1) >= 1.0;
     // No update after the last revolution: the summary's controls are those it flew.
     const bool done = step + 1 >= total;
-    // Once trimmed, the controls are held until the free wake has settled for
-    // operating.trim.free_wake_retrim_after revolutions; from then on every revolution is
-    // checked against the target and updated when off it (operating.trim.max_iterations counts
-    // the updates, not the checks). Updates in the free wake's first
-    // revolutions fed its transient (hub moments +-300 N m from one revolution to the next at
-    // 4 deg steps in HART II, against a 66 N m tolerance) into the controls.
-    const bool retrim =
-        trim && s.free_wake_active(step) &&
-        rev - c.schedule.wake_start_revolution >= c.operating.trim->free_wake_retrim_after - 1e-9;
+    // Once trimmed, the controls are held; with operating.trim.free_wake_retrim_after set, from
+    // that many revolutions of free wake on every revolution is checked against the target and
+    // updated when off it (operating.trim.max_iterations counts the updates, not the checks).
+    // Updates in a free wake still developing feed its transient into the controls.
+    const std::optional<double> after =
+        trim ? c.operating.trim->free_wake_retrim_after : std::nullopt;
+    const bool retrim = after && s.free_wake_active(step) &&
+                        rev - c.schedule.wake_start_revolution >= *after - 1e-9;
     if (trim && ramp_done && !done && (!trim->converged() || retrim) &&
         trim->updates() < c.operating.trim->max_iterations) {
       const RotorResponse resp = response_of(mean);

@@ -49,9 +49,9 @@ struct CoupledRunSummary {
   // azimuths) per revolution from the second on; periodic when the tolerance was met.
   std::vector<double> periodicity_changes;
   bool periodic = false;
-  // Trim. A trim met in the prescribed early wake holds the controls until the free wake has run
-  // operating.trim.free_wake_retrim_after revolutions, and the free wake moves the rotor off its
-  // target meanwhile: last_residual is the trim's scaled residual (TrimController::
+  // Trim. A trim met in the prescribed early wake holds the controls (unless
+  // operating.trim.free_wake_retrim_after is set), and the free wake moves the rotor off its
+  // target: last_residual is the trim's scaled residual (TrimController::
   // scaled_residual, below 1: within tolerance) of the last revolution's means (NaN when no
   // revolution ended since the start or restart).
   bool trimmed = false;

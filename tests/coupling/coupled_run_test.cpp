@@ -161,7 +161,7 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   c.schedule.wake_start_revolution = 5.0;
   c.operating.trim->tolerance = 0.05;
   const fs::path held_dir = fresh_dir("trim_held"), again_dir = fresh_dir("trim_again");
-  c.operating.trim->free_wake_retrim_after = 100.0;
+  ASSERT_FALSE(c.operating.trim->free_wake_retrim_after);  // held by default
   const CoupledRunSummary held = run_coupled(c, Backend::cpu, held_dir);
   c.operating.trim->free_wake_retrim_after = 1.0;
   const CoupledRunSummary again = run_coupled(c, Backend::cpu, again_dir);
