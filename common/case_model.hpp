@@ -111,6 +111,9 @@ struct TrimTarget {
   // the updates chase that: at 2 the hub moments swung from -323 / -377 to +5 / +175 to
   // -256 / +255 N m in three updates (perf/README.md, "Trim in the free wake").
   std::optional<double> free_wake_retrim_after;
+  // Part of the Newton step such an update takes, on the Jacobian the trim was met with: the
+  // revolution after an update shows only part of it (trim_controller.hpp).
+  double free_wake_retrim_relaxation = 0.5;
 };
 
 struct Operating {

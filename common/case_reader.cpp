@@ -232,6 +232,8 @@ Operating read_operating(MapReader& root) {
     if (t.has("free_wake_retrim_after"))
       tt.free_wake_retrim_after =
           t.number("free_wake_retrim_after", unit::rev, in_range(0.0, 1000.0));
+    tt.free_wake_retrim_relaxation =
+        t.number("free_wake_retrim_relaxation", unit::none, in_range(0.05, 1.0), 0.5);
     t.finish();
     op.trim = tt;
   }

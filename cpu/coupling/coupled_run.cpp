@@ -69,7 +69,8 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     trim.emplace(RotorResponse{t.thrust, t.roll_moment, t.pitch_moment},
                  TrimControls{c.operating.pitch.collective, c.operating.pitch.cyclic_cos,
                               c.operating.pitch.cyclic_sin},
-                 estimated_trim_jacobian(c, s.flap_frequency()), t.tolerance, t.thrust * R);
+                 estimated_trim_jacobian(c, s.flap_frequency()), t.tolerance, t.thrust * R,
+                 TrimController::kDefaultMaxStep, t.free_wake_retrim_relaxation);
   }
   std::vector<double> signatures, trim_responses;
   acoustics::SurfaceSourceHistory last_sources;

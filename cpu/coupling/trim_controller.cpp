@@ -6,13 +6,15 @@
 namespace rw::coupling {
 
 TrimController::TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
-                               double tolerance, double moment_scale, double max_step_rad)
+                               double tolerance, double moment_scale, double max_step_rad,
+                               double retrim_relaxation)
     : m_target(target.vec()),
       m_controls(start),
       m_jacobian(std::move(jacobian)),
       m_tolerance(tolerance),
       m_moment_scale(moment_scale),
-      m_max_step(max_step_rad) {}
+      m_max_step(max_step_rad),
+      m_retrim_relaxation(retrim_relaxation) {}
 
 double TrimController::scaled_residual(const RotorResponse& r) const {
   const Eigen::Vector3d d = r.vec() - m_target;
@@ -34,13 +36,14 @@ TrimControls TrimController::update(const RotorResponse& measured) {
     // The response at the controls held from here on: a later update (the trim taken up again
     // under the free wake) starts its secant from it, not from a step the model change made.
     m_converged = true;
+    m_met_once = true;
     m_prev_x = x;
     m_prev_f = f;
     m_have_previous = true;
     return m_controls;
   }
   m_converged = false;
-  if (m_have_previous) {
+  if (m_have_previous && !m_met_once) {
     // Broyden's "good" update: the secant condition J dx = df along the last step only, damped
     // after Powell (1970) so that the determinant keeps its sign and shrinks by at most
     // kPowellSigma. A revolution's response carries the wake's scatter; a secant across a short
@@ -71,6 +74,7 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   m_prev_f = f;
   m_have_previous = true;
   Eigen::Vector3d step = m_jacobian.fullPivLu().solve(m_target - f);
+  if (m_met_once) step *= m_retrim_relaxation;
   // Limit the change of pitch per update: the wake needs time to follow, and a wrong early
   // Jacobian must not throw the rotor into stall.
   const double largest = step.cwiseAbs().maxCoeff();

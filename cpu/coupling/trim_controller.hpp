@@ -6,6 +6,17 @@
 // differences or a blade-element model) and is refined by Broyden's rank-one update after every
 // revolution: no extra evaluations are spent on the Jacobian once trim is under way. The update is
 // damped after Powell so that noise in one revolution cannot make the Jacobian singular.
+//
+// Once met, a trim taken up again (the free wake moved the rotor off its target under the held
+// controls) keeps the Jacobian it met the target with and takes a relaxed Newton step each time.
+// The rotor then changes under the controls as the free wake develops, and a revolution's
+// response lags the controls (the move fills part of it, and the wake shed under the old
+// controls stays near the disc for a revolution or two): a secant would read both as slope.
+// Model it as a revolution's mean answering g times as strongly as the Jacobian says (the free
+// wake is not the wake the Jacobian was met in), a fraction a from the new controls and 1 - a
+// from the last. A step of w J^-1 (target - f) then shrinks the error per update by the larger
+// root of z^2 - (1 - w g a) z + w g (1 - a). At g = 1.6 and a = 0.6 that is 0.80 for w = 1,
+// swinging through the target, and 0.57 for w = 0.5 (TrimController tests).
 #include <Eigen/Dense>
 #include <vector>
 
@@ -34,16 +45,20 @@ int updates_in(const std::vector<TrimRecord>& history);
 
 class TrimController {
  public:
+  static constexpr double kDefaultMaxStep = 2.0 * 0.0174533;  // rad, 2 deg
   // jacobian: d(thrust, roll, pitch) / d(collective, cyclic_cos, cyclic_sin), SI per rad.
   // moment_scale: N m that counts as much as the thrust tolerance times the target thrust
   // (typically thrust target times rotor radius).
   TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
-                 double tolerance, double moment_scale, double max_step_rad = 2.0 * 0.0174533);
+                 double tolerance, double moment_scale, double max_step_rad = kDefaultMaxStep,
+                 double retrim_relaxation = 1.0);
 
   // Feeds the response to the current controls; returns the next controls to fly.
   TrimControls update(const RotorResponse& measured);
 
   bool converged() const { return m_converged; }
+  // Met once: later updates keep the Jacobian and take retrim_relaxation of the Newton step.
+  bool met_once() const { return m_met_once; }
   const TrimControls& controls() const { return m_controls; }
   // Every response fed, a record each: control updates and the checks found within tolerance.
   const std::vector<TrimRecord>& history() const { return m_history; }
@@ -58,8 +73,9 @@ class TrimController {
   Eigen::Vector3d m_target;
   TrimControls m_controls;
   Eigen::Matrix3d m_jacobian;
-  double m_tolerance, m_moment_scale, m_max_step;
+  double m_tolerance, m_moment_scale, m_max_step, m_retrim_relaxation;
   bool m_converged = false;
+  bool m_met_once = false;
   bool m_have_previous = false;
   double m_last_damping = 1.0;
   Eigen::Vector3d m_prev_x, m_prev_f;

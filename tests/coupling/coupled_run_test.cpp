@@ -171,7 +171,8 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
                 r->thrust_N, r->hub_moment_N_m[0], r->hub_moment_N_m[1]);
   // Measured: met at revolution 5 (the last prescribed one) with residual 0.70; held, the last
   // revolution reads 0.93 (thrust 1727 N against 1650); taken up again, revolution 6 reads 1.03
-  // and is updated, 7 reads 0.12, and the last 0.14.
+  // and takes half a Newton step (operating.trim.free_wake_retrim_relaxation), and the last reads
+  // 0.40 (0.14 after a full step).
   const auto first_met = [](const CoupledRunSummary& r) {
     std::size_t k = 0;
     while (k < r.trim_history.size() && r.trim_history[k].residual >= 1.0) ++k;

@@ -107,8 +107,8 @@ TEST(TrimController, StepWithinTheScatterLeavesThoseRows) {
 
 // Trimmed, the controls are held; then the rotor changes under them (the free wake replaces the
 // prescribed one): here its thrust drops 200 N and its roll moment 150 N m. The trim taken up
-// again steps from the held controls by J^-1 (target - response), the Jacobian untouched: the
-// change came without a step, so no secant holds it. It then trims the changed rotor.
+// again steps from the held controls by J^-1 (target - response), and keeps the Jacobian it was
+// met with through every update after. It then trims the changed rotor.
 TEST(TrimController, TakenUpAgainAfterTheRotorChangedUnderHeldControls) {
   const Eigen::Matrix3d j0 = main_terms(1.0);
   TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, j0, 1e-2, 6600.0);
@@ -133,6 +133,55 @@ TEST(TrimController, TakenUpAgainAfterTheRotorChangedUnderHeldControls) {
   for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(changed(c));
   ASSERT_TRUE(trim.converged());
   EXPECT_LT(trim.scaled_residual(changed(trim.controls())), 1.0);
+  EXPECT_EQ(trim.jacobian(), j_held);
+}
+
+// Taken up again under a free wake that answers the controls 1.6 times as strongly as the wake
+// the trim was met in (the first free-wake update of HART II at 4 deg steps moved the thrust
+// about 1.5 times as far as its Jacobian said), and whose revolution means lag: each is that of
+// 0.6 of the new controls and 0.4 of the last. From the held controls the rotor reads 300 N
+// light and 150 N m off in roll. Over eight revolutions, each checked and updated when off, the
+// full Newton step swings through the target and is off it in the last revolutions; half of it
+// comes in from one side and stays on it.
+TEST(TrimController, RelaxedRetrimFollowsAStifferLaggingWake) {
+  struct Outcome {
+    double worst_overshoot = 0.0;  // N, thrust error of the sign opposite to the first
+    double late_residual = 0.0;    // the largest of the last three revolutions
+  };
+  const auto retrim = [](double relaxation) {
+    TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, main_terms(1.0), 1e-2, 6600.0,
+                        TrimController::kDefaultMaxStep, relaxation);
+    TrimControls c = trim.controls();
+    for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(model(c));
+    EXPECT_TRUE(trim.converged());
+    const Eigen::Matrix3d j_met = trim.jacobian();
+    const Eigen::Vector3d met = c.vec(), f_met = model(c).vec();
+    const Eigen::Vector3d offset(-300.0, -150.0, 0.0);
+    Eigen::Vector3d last = met;
+    Outcome out;
+    for (int rev = 0; rev < 8; ++rev) {
+      const Eigen::Vector3d flown = 0.6 * c.vec() + 0.4 * last;
+      const Eigen::Vector3d f =
+          f_met + offset + 1.6 * (model(TrimControls::from(flown)).vec() - f_met);
+      const RotorResponse r{f[0], f[1], f[2]};
+      out.worst_overshoot = std::max(out.worst_overshoot, r.thrust - 3300.0);
+      if (rev >= 5) out.late_residual = std::max(out.late_residual, trim.scaled_residual(r));
+      last = c.vec();
+      c = trim.update(r);
+    }
+    EXPECT_EQ(trim.jacobian(), j_met);
+    std::printf(
+        "[ info ] relaxation %.1f: worst overshoot %.0f N, last three revolutions' "
+        "largest residual %.2f\n",
+        relaxation, out.worst_overshoot, out.late_residual);
+    return out;
+  };
+  const Outcome full = retrim(1.0), half = retrim(0.5);
+  // Measured: full 140 N and 2.12 (it swings through the target), half 34 N and 0.93.
+  EXPECT_GT(full.worst_overshoot, 3.0 * 33.0);
+  EXPECT_GT(full.late_residual, 1.5);
+  EXPECT_LT(half.worst_overshoot, 0.5 * full.worst_overshoot);
+  EXPECT_LT(half.late_residual, 1.0);
 }
 
 }  // namespace
