@@ -164,6 +164,8 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   ASSERT_FALSE(c.operating.trim->free_wake_retrim_after);  // held by default
   const CoupledRunSummary held = run_coupled(c, Backend::cpu, held_dir);
   c.operating.trim->free_wake_retrim_after = 1.0;
+  // Its one checkpoint, revolution 6's, written as that revolution's update starts its move.
+  c.schedule.checkpoint_every_revolutions = 6;
   const CoupledRunSummary again = run_coupled(c, Backend::cpu, again_dir);
   for (const auto* r : {&held, &again})
     std::printf("[ info ] %s: %zu records, last residual %.2f, thrust %.0f N, Mx %.0f, My %.0f\n",
@@ -181,18 +183,17 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   // Held: nothing after the revolution that met the trim.
   ASSERT_LT(first_met(held), held.trim_history.size());
   EXPECT_EQ(first_met(held) + 1, held.trim_history.size());
-  // Again: revolutions 6 and 7 checked (the last is not: no update after it).
+  // Again: revolution 6 checked and updated; not 7, whose update would move the controls in the
+  // last revolution.
   EXPECT_EQ(first_met(again), first_met(held));
-  EXPECT_EQ(again.trim_history.size(), held.trim_history.size() + 2);
+  ASSERT_EQ(again.trim_history.size(), held.trim_history.size() + 1);
+  EXPECT_GE(again.trim_history.back().residual, 1.0);
   EXPECT_LT(again.last_residual, 0.5 * held.last_residual);
   EXPECT_LT(again.last_residual, 1.0);
 
-  // Stopped after revolution 7, whose last checkpoint is revolution 6's (written as that
-  // revolution's update starts its move), and restarted from it to the end.
-  Case seven = c;
-  seven.schedule.revolutions = 7.0;
+  // Restarted from revolution 6's checkpoint in a copy of the run's folder, to the end.
   const fs::path part = fresh_dir("trim_part");
-  run_coupled(seven, Backend::cpu, part);
+  fs::copy(again_dir, part, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   fs::copy_file(part / "checkpoint.rwcp", part / "cp6.rwcp");
   const CoupledRunSummary resumed = run_coupled(c, Backend::cpu, part, {}, part / "cp6.rwcp");
   EXPECT_EQ(resumed.start_step, 6 * 18);
