@@ -33,8 +33,8 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   const double res = scaled_residual(measured);
   m_history.push_back({int(m_history.size()), m_controls, measured, res});
   if (res < 1.0) {
-    // The response at the controls held from here on: a later update (the trim taken up again
-    // under the free wake) starts its secant from it, not from a step the model change made.
+    // Held from here on. A later update (the trim taken up again under the free wake) keeps this
+    // Jacobian: see the header.
     m_converged = true;
     m_met_once = true;
     m_prev_x = x;
