@@ -138,7 +138,8 @@ TEST(TrimController, TakenUpAgainAfterTheRotorChangedUnderHeldControls) {
 
 // Taken up again under a free wake that answers the controls 1.6 times as strongly as the wake
 // the trim was met in (the first free-wake update of HART II at 4 deg steps moved the thrust
-// about 1.5 times as far as its Jacobian said), and whose revolution means lag: each is that of
+// some 1.2 to 1.8 times as far as its Jacobian said, once the held run's drift over that
+// revolution is taken out: a rough estimate), and whose revolution means lag: each is that of
 // 0.6 of the new controls and 0.4 of the last. From the held controls the rotor reads 300 N
 // light and 150 N m off in roll. Over eight revolutions, each checked and updated when off, the
 // full Newton step swings through the target and is off it in the last revolutions; half of it
