@@ -191,10 +191,11 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     const std::optional<double> after =
         trim ? c.operating.trim->free_wake_retrim_after : std::nullopt;
     // Nor is the trim taken up again after the revolution before the last: the last revolution,
-    // whose loads and noise are the results, would fly the move, and its loads would not be
-    // periodic (a jump at the ends of the noise's period). This depends on the revolutions
+    // whose loads and noise are the results (the last whole one), would fly the move, and its
+    // loads would not be periodic (a jump at the ends of the noise's period). This depends on
+    // the revolutions
     // planned: a restart that adds revolutions takes updates the shorter run left out.
-    const bool last_next = step + 1 + per_rev >= total;
+    const bool last_next = step + 1 + per_rev >= (total / per_rev) * per_rev;
     const bool retrim = after && s.free_wake_active(step) && !last_next &&
                         rev - c.schedule.wake_start_revolution >= *after - 1e-9;
     const bool check = trim && (trim->met_once() ? retrim : !trim->converged());

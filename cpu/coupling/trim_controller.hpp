@@ -14,9 +14,10 @@
 // controls stays near the disc for a revolution or two): a secant would read both as slope.
 // Model it as a revolution's mean answering g times as strongly as the Jacobian says (the free
 // wake is not the wake the Jacobian was met in), a fraction a from the new controls and 1 - a
-// from the last. A step of w J^-1 (target - f) then shrinks the error per update by the larger
-// root of z^2 - (1 - w g a) z + w g (1 - a). At g = 1.6 and a = 0.6 that is 0.80 for w = 1,
-// swinging through the target, and 0.57 for w = 0.5 (TrimController tests).
+// from the last. A step of w J^-1 (target - f) then shrinks the error per update by the modulus
+// of the roots of z^2 - (1 - w g a) z + w g (1 - a). At g = 1.6 and a = 0.6 they are a complex
+// pair for either w, of modulus sqrt(w g (1 - a)): 0.80 for w = 1, swinging through the target
+// and back, and 0.57 for w = 0.5, crossing it by about a tolerance (TrimController tests).
 #include <Eigen/Dense>
 #include <vector>
 
@@ -48,7 +49,8 @@ class TrimController {
   static constexpr double kDefaultMaxStep = 2.0 * 0.0174533;  // rad, 2 deg
   // jacobian: d(thrust, roll, pitch) / d(collective, cyclic_cos, cyclic_sin), SI per rad.
   // moment_scale: N m that counts as much as the thrust tolerance times the target thrust
-  // (typically thrust target times rotor radius).
+  // (typically thrust target times rotor radius). retrim_relaxation: w above; 1 here, the
+  // case's operating.trim.free_wake_retrim_relaxation (default 0.5) in a coupled run.
   TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
                  double tolerance, double moment_scale, double max_step_rad = kDefaultMaxStep,
                  double retrim_relaxation = 1.0);
@@ -64,7 +66,8 @@ class TrimController {
   const std::vector<TrimRecord>& history() const { return m_history; }
   int updates() const { return updates_in(m_history); }
   const Eigen::Matrix3d& jacobian() const { return m_jacobian; }
-  // Fraction of the last Broyden correction applied (1: all of it; less: Powell's damping).
+  // Fraction of the last Broyden correction applied (1: all of it; less: Powell's damping);
+  // after met_once() no correction is made and it keeps the last one's.
   double last_damping() const { return m_last_damping; }
   // max(|dT| / T*, |dMx| / scale, |dMy| / scale) / tolerance: below 1 means trimmed.
   double scaled_residual(const RotorResponse& r) const;

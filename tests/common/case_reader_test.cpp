@@ -66,6 +66,19 @@ TEST(CaseReader, OverridesApplyBeforeValidation) {
                            {"--set operating.rpm=-5", "operating.rpm", "positive"});
 }
 
+// The free-wake trim's relaxation: half a step unless the case says otherwise, a part of one.
+TEST(CaseReader, FreeWakeRetrimRelaxationIsAPartOfTheStep) {
+  const std::string hart2 = kCases + "hart2_baseline.yaml";
+  EXPECT_DOUBLE_EQ(read_case(hart2).data.operating.trim->free_wake_retrim_relaxation, 0.5);
+  EXPECT_DOUBLE_EQ(read_case(hart2, {"operating.trim.free_wake_retrim_relaxation=0.8"})
+                       .data.operating.trim->free_wake_retrim_relaxation,
+                   0.8);
+  expect_error<InputError>(
+      [&] { read_case(hart2, {"operating.trim.free_wake_retrim_relaxation=1.5"}); },
+      {"--set operating.trim.free_wake_retrim_relaxation=1.5",
+       "operating.trim.free_wake_retrim_relaxation"});
+}
+
 TEST(CaseReader, StationsMustIncrease) {
   const auto f = write_temp(
       "bad_r.yaml",

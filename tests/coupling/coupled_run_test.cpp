@@ -153,8 +153,8 @@ TEST(CoupledRun, ReducedHelinoise1333BecomesPeriodicAndWritesEverything) {
 
 // The trim met under the prescribed wake, the free wake then moves the rotor off its target; the
 // trim taken up again after a revolution of free wake brings the last revolution back towards it.
-// Held, the controls stay where the prescribed wake left them. A restart from the checkpoint
-// taken as an update in the free wake starts its move ends as the uninterrupted run, bitwise.
+// Held, the controls stay where the prescribed wake left them. A restart from the checkpoint of
+// the revolution that met the trim ends as the uninterrupted run, bitwise.
 TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   Case c = reduced_hart2(8.0);
   c.acoustics.enabled = false;
@@ -164,8 +164,9 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   ASSERT_FALSE(c.operating.trim->free_wake_retrim_after);  // held by default
   const CoupledRunSummary held = run_coupled(c, Backend::cpu, held_dir);
   c.operating.trim->free_wake_retrim_after = 1.0;
-  // Its one checkpoint, revolution 6's, written as that revolution's update starts its move.
-  c.schedule.checkpoint_every_revolutions = 6;
+  // Its one checkpoint, revolution 5's, the one that met the trim: the restart rebuilds the
+  // trim from the records up to it and makes the relaxed free-wake update itself.
+  c.schedule.checkpoint_every_revolutions = 5;
   const CoupledRunSummary again = run_coupled(c, Backend::cpu, again_dir);
   for (const auto* r : {&held, &again})
     std::printf("[ info ] %s: %zu records, last residual %.2f, thrust %.0f N, Mx %.0f, My %.0f\n",
@@ -190,13 +191,16 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   EXPECT_GE(again.trim_history.back().residual, 1.0);
   EXPECT_LT(again.last_residual, 0.5 * held.last_residual);
   EXPECT_LT(again.last_residual, 1.0);
+  // Half a step, not a whole one: the whole step leaves 0.14.
+  EXPECT_GT(again.last_residual, 0.25);
 
-  // Restarted from revolution 6's checkpoint in a copy of the run's folder, to the end.
+  // Restarted from revolution 5's checkpoint in a copy of the run's folder, to the end.
   const fs::path part = fresh_dir("trim_part");
   fs::copy(again_dir, part, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-  fs::copy_file(part / "checkpoint.rwcp", part / "cp6.rwcp");
-  const CoupledRunSummary resumed = run_coupled(c, Backend::cpu, part, {}, part / "cp6.rwcp");
-  EXPECT_EQ(resumed.start_step, 6 * 18);
+  fs::copy_file(part / "checkpoint.rwcp", part / "cp5.rwcp");
+  const CoupledRunSummary resumed = run_coupled(c, Backend::cpu, part, {}, part / "cp5.rwcp");
+  EXPECT_EQ(resumed.start_step, 5 * 18);
+  EXPECT_EQ(resumed.controls.vec(), again.controls.vec());
   EXPECT_EQ(resumed.trim_history.size(), again.trim_history.size());
   EXPECT_EQ(resumed.last_residual, again.last_residual);
   for (const char* f : {"rotor.csv", "tip_deflection.csv", "trim.csv"})

@@ -142,8 +142,8 @@ TEST(TrimController, TakenUpAgainAfterTheRotorChangedUnderHeldControls) {
 // revolution is taken out: a rough estimate), and whose revolution means lag: each is that of
 // 0.6 of the new controls and 0.4 of the last. From the held controls the rotor reads 300 N
 // light and 150 N m off in roll. Over eight revolutions, each checked and updated when off, the
-// full Newton step swings through the target and is off it in the last revolutions; half of it
-// comes in from one side and stays on it.
+// full Newton step swings through the target and back and is off it in the last revolutions;
+// half of it crosses the target by about a tolerance and stays on it.
 TEST(TrimController, RelaxedRetrimFollowsAStifferLaggingWake) {
   struct Outcome {
     double worst_overshoot = 0.0;  // N, thrust error of the sign opposite to the first
