@@ -193,8 +193,8 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     // Nor is the trim taken up again after the revolution before the last: the last revolution,
     // whose loads and noise are the results (the last whole one), would fly the move, and its
     // loads would not be periodic (a jump at the ends of the noise's period). This depends on
-    // the revolutions
-    // planned: a restart that adds revolutions takes updates the shorter run left out.
+    // the revolutions planned: a restart that adds revolutions takes updates the shorter run
+    // left out.
     const bool last_next = step + 1 + per_rev >= (total / per_rev) * per_rev;
     const bool retrim = after && s.free_wake_active(step) && !last_next &&
                         rev - c.schedule.wake_start_revolution >= *after - 1e-9;
