@@ -184,18 +184,18 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     const bool ramp_done = s.ramp_factor(step + 1) >= 1.0;
     // No update after the last revolution: the summary's controls are those it flew.
     const bool done = step + 1 >= total;
-    // Once trimmed, the controls are held; with operating.trim.free_wake_retrim_after set, from
-    // that many revolutions of free wake on every revolution is checked against the target and
-    // updated when off it (operating.trim.max_iterations counts the updates, not the checks).
-    // Updates in a free wake still developing feed its transient into the controls.
-    const std::optional<double> after =
-        trim ? c.operating.trim->free_wake_retrim_after : std::nullopt;
     // Nor is the trim taken up again after the revolution before the last: the last revolution,
     // whose loads and noise are the results (the last whole one), would fly the move, and its
     // loads would not be periodic (a jump at the ends of the noise's period). This depends on
     // the revolutions planned: a restart that adds revolutions takes updates the shorter run
     // left out.
     const bool last_next = step + 1 + per_rev >= (total / per_rev) * per_rev;
+    // Once trimmed, the controls are held; with operating.trim.free_wake_retrim_after set, from
+    // that many revolutions of free wake on every revolution is checked against the target and
+    // updated when off it (operating.trim.max_iterations counts the updates, not the checks).
+    // Updates in a free wake still developing feed its transient into the controls.
+    const std::optional<double> after =
+        trim ? c.operating.trim->free_wake_retrim_after : std::nullopt;
     const bool retrim = after && s.free_wake_active(step) && !last_next &&
                         rev - c.schedule.wake_start_revolution >= *after - 1e-9;
     const bool check = trim && (trim->met_once() ? retrim : !trim->converged());

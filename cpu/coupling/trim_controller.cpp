@@ -34,12 +34,9 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   m_history.push_back({int(m_history.size()), m_controls, measured, res});
   if (res < 1.0) {
     // Held from here on. A later update (the trim taken up again under the free wake) keeps this
-    // Jacobian: see the header.
+    // Jacobian and makes no secant: see the header.
     m_converged = true;
     m_met_once = true;
-    m_prev_x = x;
-    m_prev_f = f;
-    m_have_previous = true;
     return m_controls;
   }
   m_converged = false;
