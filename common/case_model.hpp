@@ -201,6 +201,9 @@ struct Schedule {
   // itself, cut at a cube round the hub) or prescribed (moved by the free stream, the momentum
   // inflow and the blades' field, without self-induction; see aeroelastic_solver.hpp).
   bool prescribed_early_wake = false;
+  // What moves that prescribed wake down through the disc: Glauert's uniform momentum inflow, or
+  // Drees' linear fore-aft and lateral distribution of it (panel/momentum_inflow.hpp).
+  enum class EarlyWakeInflow { uniform, drees } early_wake_inflow = EarlyWakeInflow::uniform;
   double periodicity_tolerance = 0.0;  // relative change per revolution, 0 = run all revolutions
   int checkpoint_every_revolutions = 0;  // 0 = no checkpoints
 };

@@ -307,6 +307,9 @@ Schedule read_schedule(MapReader& root) {
   s.pitch_ramp_revolutions = r.number("pitch_ramp_revolutions", unit::rev, non_negative(), 0.0);
   s.wake_start_revolution = r.number("wake_start_revolution", unit::rev, non_negative(), 0.0);
   s.prescribed_early_wake = r.choice("early_wake", {"free", "prescribed"}, "free") == "prescribed";
+  s.early_wake_inflow = r.choice("early_wake_inflow", {"uniform", "drees"}, "uniform") == "drees"
+                            ? Schedule::EarlyWakeInflow::drees
+                            : Schedule::EarlyWakeInflow::uniform;
   s.periodicity_tolerance = r.number("periodicity_tolerance", unit::none, non_negative(), 0.0);
   s.checkpoint_every_revolutions = r.integer("checkpoint_every_revolutions", 0, 100000, 0);
   if (s.wake_start_revolution >= s.revolutions)

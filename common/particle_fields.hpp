@@ -3,6 +3,7 @@
 // Host-only declarations; each backend provides its implementation (CUDA one from gpu/particles,
 // or an rw::Error when the CUDA backend is not built).
 #include <array>
+#include <limits>
 #include <memory>
 
 #include "common/backend.hpp"
@@ -12,10 +13,15 @@ namespace rw::particles {
 
 // Linear background flow u(x) = u0 + L x (m/s), gradient du_i/dx_j = L[i][j] (1/s), constant in
 // time: solid-body rotation, pure strain, shear. Used to verify the integrators and the external
-// field path against closed-form trajectories, and as a background flow.
+// field path against closed-form trajectories, and as a background flow. Outside the box
+// [clamp_lo, clamp_hi] (m; unbounded by default) it holds the value of the box's nearest point
+// (common/linear_flow.hpp): an inflow distribution over the rotor disc carried on past its edge.
 struct LinearFlow {
   Vec3 u0_m_s;
   std::array<std::array<double, 3>, 3> gradient_1_s{};
+  static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  Vec3 clamp_lo{-kUnbounded, -kUnbounded, -kUnbounded},
+      clamp_hi{kUnbounded, kUnbounded, kUnbounded};
 };
 
 std::unique_ptr<ExternalField> make_linear_field(Backend backend, const LinearFlow& flow);

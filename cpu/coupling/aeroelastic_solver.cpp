@@ -129,16 +129,34 @@ void AeroelasticSolver::beam_step(int blade, const std::vector<beam::Distributed
   m_beams[blade].advance(m_dt);
 }
 
+particles::LinearFlow AeroelasticSolver::early_wake_inflow() const {
+  const double R = m_case.rotor.radius;
+  const double area = std::numbers::pi * R * R;
+  const Vec3 v = m_aero->kinematics().free_stream();
+  const Vec3 n{0.0, 0.0, 1.0};
+  particles::LinearFlow f;
+  if (m_case.schedule.early_wake_inflow == Schedule::EarlyWakeInflow::uniform) {
+    f.u0_m_s = panel::glauert_inflow(m_last_thrust, m_case.operating.density, area, v, n);
+    return f;
+  }
+  const panel::LinearInflow d = panel::drees_inflow(m_last_thrust, m_case.operating.density, area,
+                                                    v, n, m_aero->kinematics().omega() * R);
+  // Hub frame: x = r cos psi downstream, y = sense r sin psi. Past the disc's edge (a square of
+  // side 2R, z unbounded) the wake keeps the edge's inflow.
+  const double s = m_aero->kinematics().sense();
+  f.u0_m_s = n * -d.v0_m_s;
+  f.gradient_1_s[2][0] = -d.v0_m_s * d.kx / R;
+  f.gradient_1_s[2][1] = -d.v0_m_s * d.ky * s / R;
+  f.clamp_lo = Vec3{-R, -R, -particles::LinearFlow::kUnbounded};
+  f.clamp_hi = Vec3{R, R, particles::LinearFlow::kUnbounded};
+  return f;
+}
+
 void AeroelasticSolver::advance() {
   const int n = m_steps;
   if (m_case.schedule.prescribed_early_wake) {
-    std::optional<Vec3> inflow;
-    if (!free_wake_active(n)) {
-      const double R = m_case.rotor.radius;
-      inflow =
-          panel::glauert_inflow(m_last_thrust, m_case.operating.density, std::numbers::pi * R * R,
-                                m_aero->kinematics().free_stream(), Vec3{0.0, 0.0, 1.0});
-    }
+    std::optional<particles::LinearFlow> inflow;
+    if (!free_wake_active(n)) inflow = early_wake_inflow();
     m_aero->set_prescribed_transport(inflow);
   }
   // The beams advance on the host while the wake convects (on the GPU: see start_advance), and

@@ -1,6 +1,8 @@
 #include "cpu/panel/momentum_inflow.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace rw::panel {
 
@@ -20,6 +22,24 @@ Vec3 glauert_inflow(double thrust, double rho, double area, const Vec3& v, const
     (g(mid) < target ? lo : hi) = mid;
   }
   return n * (-0.5 * (lo + hi));
+}
+
+LinearInflow drees_inflow(double thrust, double rho, double area, const Vec3& v, const Vec3& n_in,
+                          double tip_speed) {
+  LinearInflow f;
+  f.v0_m_s = norm(glauert_inflow(thrust, rho, area, v, n_in));
+  if (!(tip_speed > 0.0)) return f;
+  const Vec3 n = n_in / norm(n_in);
+  const double vn = dot(v, n);
+  const double mu = norm(v - n * vn) / tip_speed;
+  const double lambda = (f.v0_m_s - vn) / tip_speed;
+  const double chi = std::min(std::atan2(mu, lambda), 0.5 * std::numbers::pi);
+  // (1 - cos chi) / sin chi = tan(chi / 2), finite in hover; mu^2 / sin chi = mu |(mu, lambda)|
+  // below 90 deg.
+  const double mu2_over_sin = chi < 0.5 * std::numbers::pi ? mu * std::hypot(mu, lambda) : mu * mu;
+  f.kx = 4.0 / 3.0 * (std::tan(0.5 * chi) - 1.8 * mu2_over_sin);
+  f.ky = -2.0 * mu;
+  return f;
 }
 
 }  // namespace rw::panel

@@ -12,4 +12,19 @@ namespace rw::panel {
 Vec3 glauert_inflow(double thrust_n, double density_kg_m3, double disc_area_m2,
                     const Vec3& free_stream_m_s, const Vec3& thrust_direction);
 
+// Drees' linear inflow over the disc (Johnson, Rotorcraft Aeromechanics, sec. 4.1.4; Leishman,
+// Principles of Helicopter Aerodynamics, sec. 10.3): v_i = v0 (1 + kx (r/R) cos psi + ky (r/R)
+// sin psi), psi from the downstream direction in the direction of rotation, v0 Glauert's,
+// kx = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi, ky = -2 mu, with the wake skew angle
+// chi = atan(mu / lambda) of the advance ratio mu and the inflow ratio lambda through the disc
+// (free stream and v0). The fit is for chi up to 90 deg (edgewise flow); a wake blown up through
+// the disc (lambda < 0, slow descent) takes the 90-deg value. In hover chi = 0 and kx = 0.
+struct LinearInflow {
+  double v0_m_s = 0.0;  // along -n
+  double kx = 0.0, ky = 0.0;
+};
+LinearInflow drees_inflow(double thrust_n, double density_kg_m3, double disc_area_m2,
+                          const Vec3& free_stream_m_s, const Vec3& thrust_direction,
+                          double tip_speed_m_s);
+
 }  // namespace rw::panel

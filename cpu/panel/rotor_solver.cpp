@@ -21,12 +21,16 @@ class RotorSolver::Field final : public particles::ExternalField {
     // shows up in the engine's next synchronisation instead).
     const auto t0 = std::chrono::steady_clock::now();
     m_k.add_field_at_particles(p, out, want_gradient, stream);
+    if (m_inflow) m_inflow->add_velocity(p, out, want_gradient, 0.0, stream);
     m_t.panel_field += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
+  // The non-uniform part of a prescribed wake's inflow (null: none).
+  void set_inflow(particles::ExternalField* f) { m_inflow = f; }
 
  private:
   PanelKernels& m_k;
   StepTimings& m_t;
+  particles::ExternalField* m_inflow = nullptr;
 };
 
 RotorLoads mean_loads(std::span<const RotorLoads> steps) {
@@ -98,6 +102,21 @@ RotorSolver::RotorSolver(const Case& c, std::unique_ptr<PanelKernels> kernels,
 
 RotorSolver::~RotorSolver() {
   if (m_engine) m_engine->set_external_field(nullptr);
+}
+
+void RotorSolver::set_prescribed_transport(std::optional<particles::LinearFlow> inflow) {
+  if (m_started) throw Error("RotorSolver::set_prescribed_transport: a step is in flight");
+  m_prescribed_inflow = inflow;
+  m_inflow_field.reset();
+  const bool uniform = !inflow || inflow->gradient_1_s == decltype(inflow->gradient_1_s){};
+  if (!uniform && m_engine) {
+    // The uniform part travels as the step's free stream; the field adds the rest.
+    particles::LinearFlow rest = *inflow;
+    rest.u0_m_s = Vec3{};
+    m_inflow_field = particles::make_linear_field(m_engine->backend(), rest);
+  }
+  m_field->set_inflow(m_inflow_field.get());
+  if (m_engine) m_engine->set_mutual_induction(!inflow);
 }
 
 void RotorSolver::set_deflections(int blade, std::span<const StationDeflection> d) {

@@ -11,6 +11,7 @@
 #include "common/backend.hpp"
 #include "common/case_model.hpp"
 #include "common/particle_engine.hpp"
+#include "common/particle_fields.hpp"
 #include "cpu/panel/blade_geometry.hpp"
 #include "cpu/panel/near_wake.hpp"
 #include "cpu/panel/panel_kernels.hpp"
@@ -85,9 +86,10 @@ class RotorSolver {
   // particles, time) is kept, so the next step continues the same solution under the new controls.
   void set_pitch(const PitchControl& pitch, double move_s = 0.0);
   // From the next step on, a prescribed-transport wake: the particles move with the free stream
-  // plus `inflow` (m/s, hub frame) and the blades' field, without their mutual induction or the
-  // relaxation; the blades still see every particle. nullopt: the free wake (the default).
-  void set_prescribed_transport(std::optional<Vec3> inflow);
+  // plus `inflow` (m/s, hub frame; its uniform part u0 and, where its gradient is not zero, the
+  // rest) and the blades' field, without their mutual induction or the relaxation; the blades
+  // still see every particle. nullopt: the free wake (the default).
+  void set_prescribed_transport(std::optional<particles::LinearFlow> inflow);
 
   // The step-to-step state (see RotorSolverState); set_state() needs a solver that has not
   // stepped yet, built from the same case, and leaves the particles to the caller.
@@ -188,7 +190,9 @@ class RotorSolver {
   double m_strongest_release = 0.0;
   std::size_t m_crossings = 0;  // particles put back after crossing a blade (surface_crossing.hpp)
   std::size_t m_merged = 0;
-  std::optional<Vec3> m_prescribed_inflow;
+  std::optional<particles::LinearFlow> m_prescribed_inflow;
+  // Its non-uniform part, in the engine's memory space (null where uniform).
+  std::unique_ptr<particles::ExternalField> m_inflow_field;
   std::vector<std::vector<double>> m_dp;
   std::vector<std::vector<SectionLoad>> m_sections;
   StepTimings m_timings;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "common/error.hpp"
+#include "common/linear_flow.hpp"
 #include "common/particle_stability.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 #include "cpu/panel/surface_crossing.hpp"
@@ -34,6 +35,21 @@ double seconds_since(Clock::time_point& t) {
   const double s = std::chrono::duration<double>(now - t).count();
   t = now;
   return s;
+}
+// Adds the non-uniform part of a prescribed inflow (all but u0) at the points.
+void add_inflow_gradient_part(const particles::LinearFlow& f, std::span<const Vec3> points,
+                              std::span<Vec3> velocity) {
+  double u0[3] = {0.0, 0.0, 0.0}, L[9], lo[3], hi[3], u[3], g[9];
+  for (int r = 0; r < 3; ++r) {
+    lo[r] = f.clamp_lo[r];
+    hi[r] = f.clamp_hi[r];
+    for (int c = 0; c < 3; ++c) L[3 * r + c] = f.gradient_1_s[r][c];
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double p[3] = {points[k].x, points[k].y, points[k].z};
+    particles::linear_flow_at(u0, L, lo, hi, p, u, g);
+    velocity[k] += Vec3{u[0], u[1], u[2]};
+  }
 }
 }  // namespace
 
@@ -148,9 +164,10 @@ void RotorSolver::start_advance() {
   for (const auto& line : m_near.markers()) mk.insert(mk.end(), line.begin(), line.end());
   // They move as the particles they become do: in a prescribed wake without the particles' field.
   const bool free_wake = !m_prescribed_inflow;
-  const Vec3 transport = u_inf + m_prescribed_inflow.value_or(Vec3{});
+  const Vec3 transport = u_inf + (free_wake ? Vec3{} : m_prescribed_inflow->u0_m_s);
   std::vector<Vec3> um(mk.size()), us(mk.size());
   if (free_wake && m_engine->count() > 0) m_engine->induced_velocity(mk, um);
+  if (m_inflow_field) add_inflow_gradient_part(*m_prescribed_inflow, mk, um);
   m_kernels->segment_velocity(field, mk, us);
   std::size_t k = 0;
   for (auto& line : m_near.markers())
@@ -183,12 +200,6 @@ void RotorSolver::prepare_next_step() {
   m_timings.influence += seconds_since(clock);
   m_next.time = t;
   m_next.ready = true;
-}
-
-void RotorSolver::set_prescribed_transport(std::optional<Vec3> inflow) {
-  if (m_started) throw Error("RotorSolver::set_prescribed_transport: a step is in flight");
-  m_prescribed_inflow = inflow;
-  if (m_engine) m_engine->set_mutual_induction(!inflow);
 }
 
 void RotorSolver::wake_step(double t, const Vec3& transport, bool free_wake) {

@@ -66,9 +66,10 @@ ParticleDiagnostics reduce_diagnostics(const float* const f[7], std::size_t n, c
 double reduce_energy(const float* const f[7], const float* u, const float* v, const float* w,
                      std::size_t n, cudaStream_t stream);
 
-// Linear background flow u = u0 + L x added at the points; gradient L added when grad[0].
+// Linear background flow u = u0 + L x, x clamped to the box [lo, hi] (common/linear_flow.hpp),
+// added at the points; its gradient added when grad[0].
 void add_linear_flow(const float* x, const float* y, const float* z, std::size_t n,
-                     const float u0[3], const float L[9], float* u, float* v, float* w,
-                     float* const grad[9], cudaStream_t stream);
+                     const float u0[3], const float L[9], const float lo[3], const float hi[3],
+                     float* u, float* v, float* w, float* const grad[9], cudaStream_t stream);
 
 }  // namespace rw::particles::gpu

@@ -79,6 +79,15 @@ TEST(CaseReader, FreeWakeRetrimRelaxationIsAPartOfTheStep) {
        "operating.trim.free_wake_retrim_relaxation"});
 }
 
+TEST(CaseReader, EarlyWakeInflowIsUniformOrDrees) {
+  const std::string hart2 = kCases + "hart2_baseline.yaml";
+  EXPECT_EQ(read_case(hart2).data.schedule.early_wake_inflow, Schedule::EarlyWakeInflow::uniform);
+  EXPECT_EQ(read_case(hart2, {"schedule.early_wake_inflow=drees"}).data.schedule.early_wake_inflow,
+            Schedule::EarlyWakeInflow::drees);
+  expect_error<InputError>([&] { read_case(hart2, {"schedule.early_wake_inflow=linear"}); },
+                           {"schedule.early_wake_inflow", "uniform", "drees"});
+}
+
 TEST(CaseReader, StationsMustIncrease) {
   const auto f = write_temp(
       "bad_r.yaml",

@@ -1,7 +1,8 @@
-// Glauert's uniform inflow against its closed-form limits.
+// Glauert's uniform inflow and Drees' linear one against their closed-form limits.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "cpu/panel/momentum_inflow.hpp"
 
@@ -35,6 +36,35 @@ TEST(MomentumInflow, DescentAndClimbChangeTheInflowTheRightWay) {
   const double d = -glauert_inflow(1000.0, 1.2, 10.0, Vec3{0.0, 0.0, 1.0}, kUp).z;
   EXPECT_NEAR(d * (d - 1.0), 1000.0 / 24.0, 1e-9);
   EXPECT_EQ(norm(glauert_inflow(-5.0, 1.2, 10.0, Vec3{}, kUp)), 0.0);
+}
+
+// Drees' coefficients against the fit written out with cos and sin (to 1e-12): in hover the
+// distribution is uniform, edgewise at mu = 0.15 the skew angle is 84 deg and kx near
+// 4/3 (1 - 1.8 mu^2), and a disc in slow descent whose free stream blows more up through it than
+// the inflow takes down is held at the 90-deg value.
+TEST(MomentumInflow, DreesCoefficientsFollowTheWakeSkewAngle) {
+  const double T = 3300.0, rho = 1.2055, A = 12.566, tip = 218.0;
+  const LinearInflow h = drees_inflow(T, rho, A, Vec3{}, kUp, tip);
+  EXPECT_NEAR(h.v0_m_s, std::sqrt(T / (2.0 * rho * A)), 1e-10);
+  EXPECT_NEAR(h.kx, 0.0, 1e-12);
+  EXPECT_EQ(h.ky, 0.0);
+
+  const double V = 0.15 * tip;
+  const LinearInflow e = drees_inflow(T, rho, A, Vec3{V, 0.0, 0.0}, kUp, tip);
+  const double mu = 0.15, lambda = e.v0_m_s / tip, chi = std::atan(mu / lambda);
+  EXPECT_NEAR(e.v0_m_s, -glauert_inflow(T, rho, A, Vec3{V, 0.0, 0.0}, kUp).z, 1e-12);
+  EXPECT_NEAR(e.kx, 4.0 / 3.0 * (1.0 - std::cos(chi) - 1.8 * mu * mu) / std::sin(chi), 1e-12);
+  EXPECT_NEAR(e.ky, -0.3, 1e-12);
+  EXPECT_NEAR(chi, 84.2 * std::numbers::pi / 180.0, 0.1 * std::numbers::pi / 180.0);
+
+  // 6 deg of shaft tilt back: 3.4 m/s up through the disc against an inflow of about 3.2 m/s.
+  const double a = 6.0 * std::numbers::pi / 180.0;
+  const LinearInflow d =
+      drees_inflow(T, rho, A, Vec3{V * std::cos(a), 0.0, V * std::sin(a)}, kUp, tip);
+  const double mu_d = mu * std::cos(a);
+  ASSERT_LT(d.v0_m_s, V * std::sin(a));
+  EXPECT_NEAR(d.kx, 4.0 / 3.0 * (1.0 - 1.8 * mu_d * mu_d), 1e-12);
+  EXPECT_NEAR(d.ky, -2.0 * mu_d, 1e-12);
 }
 
 }  // namespace

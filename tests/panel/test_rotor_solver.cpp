@@ -236,5 +236,45 @@ TEST(RotorSolver, RelaxingEverySecondStepMatchesEveryStep) {
   EXPECT_NEAR(second, every, 0.1 * (none - every));
 }
 
+// A prescribed wake's non-uniform inflow reaches the markers and the particles: against the same
+// hover wake without it, w = -g clamp(x, +-R/2) moves every particle by -g clamp(x) tau down and
+// nowhere else, tau its age plus the part of the step before release its strip end flew
+// (between 0 and one step; a particle is placed along the convected strip, so a few start a
+// little after their birth time). Bounds [-0.25, 1.05] steps; measured -0.15 to 1.00. Zero
+// collective: the weak wake (precone only) barely feels the displacement through the blades'
+// field (in-plane change 3e-6 m, bound 1e-5 m).
+TEST(RotorSolver, PrescribedInflowGradientMovesTheWakeWhereItSays) {
+  const Case c = testing::caradonna_tung(0.0, 3, 8, 10.0, 1.0);
+  RotorSolver graded(c, Backend::cpu), uniform(c, Backend::cpu);
+  const double R = c.rotor.radius, g = 2.0;
+  particles::LinearFlow f;
+  uniform.set_prescribed_transport(f);
+  f.gradient_1_s[2][0] = -g;
+  f.clamp_lo = {-0.5 * R, -R, -particles::LinearFlow::kUnbounded};
+  f.clamp_hi = {0.5 * R, R, particles::LinearFlow::kUnbounded};
+  graded.set_prescribed_transport(f);
+  for (int k = 0; k < 12; ++k) {
+    graded.advance();
+    uniform.advance();
+  }
+  particles::ParticleArrays a, b;
+  graded.wake()->download(a);
+  uniform.wake()->download(b);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 400u);
+  const double dt = graded.time() / 12;
+  int clamped = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_LT(std::hypot(double(a.x[i] - b.x[i]), double(a.y[i] - b.y[i])), 1e-5) << i;
+    const double cx = std::clamp(double(a.x[i]), -0.5 * R, 0.5 * R);
+    if (std::abs(cx) < 0.05 * R) continue;  // too little displacement to read its time
+    clamped += std::abs(a.x[i]) > 0.5 * R;
+    const double steps = ((a.z[i] - b.z[i]) / (-g * cx) - (graded.time() - a.birth_time[i])) / dt;
+    EXPECT_GT(steps, -0.25) << i;
+    EXPECT_LT(steps, 1.05) << i;
+  }
+  EXPECT_GT(clamped, 100);
+}
+
 }  // namespace
 }  // namespace rw::panel

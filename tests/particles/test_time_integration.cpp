@@ -1,4 +1,5 @@
 // Integrators, the external-field hook and core spreading against closed-form solutions.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -114,6 +115,38 @@ TEST_P(TimeIntegration, ExternalFieldAddsToFreeStream) {
   e->download(out);
   EXPECT_FLOAT_EQ(out.x[0], 2.0f);
   EXPECT_FLOAT_EQ(out.y[0], 2.0f);
+}
+
+// A linear flow clamped to a box holds the box's boundary value outside it, and its gradient,
+// hence the stretching, loses the clamped coordinates' columns: w = 0.5 - 2 x + 3 y with x in
+// [-1, 1], y in [-1, 1]. Particles of 1e-9 m^3/s, 1 m or more apart: their mutual field is below
+// 1e-9 m/s, so the velocities are the field's to FP32 rounding (1e-6 relative; 1e-6 m/s here).
+TEST_P(TimeIntegration, ClampedLinearFlowHoldsItsBoundaryValue) {
+  LinearFlow flow;
+  flow.u0_m_s = {0.0, 0.0, 0.5};
+  flow.gradient_1_s[2][0] = -2.0;
+  flow.gradient_1_s[2][1] = 3.0;
+  flow.clamp_lo = {-1.0, -1.0, -LinearFlow::kUnbounded};
+  flow.clamp_hi = {1.0, 1.0, LinearFlow::kUnbounded};
+  auto field = make_linear_field(GetParam(), flow);
+  ParticleOptions o;
+  o.stretching = Stretching::classical;
+  auto e = make(o);
+  ParticleArrays a;
+  const double x[] = {0.5, 3.0, -2.5, 0.0}, y[] = {-0.5, 0.25, 4.0, -3.0};
+  for (int k = 0; k < 4; ++k) a.push_back({x[k], y[k], 2.0 * k - 3.0}, {1e-9, 1e-9, 0.0}, 0.1);
+  e->append(a.view());
+  e->set_external_field(field.get());
+  std::vector<Vec3f> u, da;
+  e->evaluate_rhs(0.0, {}, u, da);
+  for (int k = 0; k < 4; ++k) {
+    const double cx = std::clamp(x[k], -1.0, 1.0), cy = std::clamp(y[k], -1.0, 1.0);
+    EXPECT_NEAR(u[k].z, 0.5 - 2.0 * cx + 3.0 * cy, 1e-6) << "particle " << k;
+    EXPECT_NEAR(u[k].x, 0.0, 1e-6);
+    // Classical stretching: d alpha_z / dt = dw/dx alpha_x + dw/dy alpha_y, 1e-9 each.
+    const double dw = (cx == x[k] ? -2.0 : 0.0) + (cy == y[k] ? 3.0 : 0.0);
+    EXPECT_NEAR(da[k].z, dw * 1e-9, 1e-15) << "particle " << k;
+  }
 }
 
 RW_INSTANTIATE_FOR_BACKENDS(TimeIntegration);
