@@ -310,6 +310,9 @@ Schedule read_schedule(MapReader& root) {
   s.early_wake_inflow = r.choice("early_wake_inflow", {"uniform", "drees"}, "uniform") == "drees"
                             ? Schedule::EarlyWakeInflow::drees
                             : Schedule::EarlyWakeInflow::uniform;
+  if (s.early_wake_inflow == Schedule::EarlyWakeInflow::drees && !s.prescribed_early_wake)
+    r.fail("early_wake_inflow", "uniform with early_wake: free (only a prescribed wake has one)",
+           "drees");
   s.periodicity_tolerance = r.number("periodicity_tolerance", unit::none, non_negative(), 0.0);
   s.checkpoint_every_revolutions = r.integer("checkpoint_every_revolutions", 0, 100000, 0);
   if (s.wake_start_revolution >= s.revolutions)

@@ -7,22 +7,27 @@
 
 namespace rw::particles {
 
-// T is the arithmetic of the caller (double on the host, float on the device).
+// The flow as plain arrays in the caller's arithmetic (double on the host, float on the device),
+// L row-major.
 template <class T>
-RW_HD void linear_flow_at(const T u0[3], const T L[9], const T lo[3], const T hi[3], const T p[3],
-                          T u[3], T grad[9]) {
+struct FlatLinearFlow {
+  T u0[3], L[9], lo[3], hi[3];
+};
+
+template <class T>
+RW_HD void linear_flow_at(const FlatLinearFlow<T>& f, const T p[3], T u[3], T grad[9]) {
   T c[3];
   bool inside[3];
 #pragma unroll
   for (int j = 0; j < 3; ++j) {
-    inside[j] = p[j] >= lo[j] && p[j] <= hi[j];
-    c[j] = p[j] < lo[j] ? lo[j] : (p[j] > hi[j] ? hi[j] : p[j]);
+    inside[j] = p[j] >= f.lo[j] && p[j] <= f.hi[j];
+    c[j] = p[j] < f.lo[j] ? f.lo[j] : (p[j] > f.hi[j] ? f.hi[j] : p[j]);
   }
 #pragma unroll
   for (int r = 0; r < 3; ++r) {
-    u[r] = u0[r] + L[3 * r] * c[0] + L[3 * r + 1] * c[1] + L[3 * r + 2] * c[2];
+    u[r] = f.u0[r] + f.L[3 * r] * c[0] + f.L[3 * r + 1] * c[1] + f.L[3 * r + 2] * c[2];
 #pragma unroll
-    for (int j = 0; j < 3; ++j) grad[3 * r + j] = inside[j] ? L[3 * r + j] : T(0);
+    for (int j = 0; j < 3; ++j) grad[3 * r + j] = inside[j] ? f.L[3 * r + j] : T(0);
   }
 }
 

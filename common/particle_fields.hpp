@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common/backend.hpp"
+#include "common/linear_flow.hpp"
 #include "common/particle_engine.hpp"
 
 namespace rw::particles {
@@ -23,6 +24,18 @@ struct LinearFlow {
   Vec3 clamp_lo{-kUnbounded, -kUnbounded, -kUnbounded},
       clamp_hi{kUnbounded, kUnbounded, kUnbounded};
 };
+
+template <class T>
+FlatLinearFlow<T> flatten(const LinearFlow& f) {
+  FlatLinearFlow<T> a;
+  for (int r = 0; r < 3; ++r) {
+    a.u0[r] = T(f.u0_m_s[r]);
+    a.lo[r] = T(f.clamp_lo[r]);
+    a.hi[r] = T(f.clamp_hi[r]);
+    for (int c = 0; c < 3; ++c) a.L[3 * r + c] = T(f.gradient_1_s[r][c]);
+  }
+  return a;
+}
 
 std::unique_ptr<ExternalField> make_linear_field(Backend backend, const LinearFlow& flow);
 std::unique_ptr<ExternalField> make_cpu_linear_field(const LinearFlow& flow);

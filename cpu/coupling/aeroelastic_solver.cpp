@@ -141,15 +141,7 @@ particles::LinearFlow AeroelasticSolver::early_wake_inflow() const {
   }
   const panel::LinearInflow d = panel::drees_inflow(m_last_thrust, m_case.operating.density, area,
                                                     v, n, m_aero->kinematics().omega() * R);
-  // Hub frame: x = r cos psi downstream, y = sense r sin psi. Past the disc's edge (a square of
-  // side 2R, z unbounded) the wake keeps the edge's inflow.
-  const double s = m_aero->kinematics().sense();
-  f.u0_m_s = n * -d.v0_m_s;
-  f.gradient_1_s[2][0] = -d.v0_m_s * d.kx / R;
-  f.gradient_1_s[2][1] = -d.v0_m_s * d.ky * s / R;
-  f.clamp_lo = Vec3{-R, -R, -particles::LinearFlow::kUnbounded};
-  f.clamp_hi = Vec3{R, R, particles::LinearFlow::kUnbounded};
-  return f;
+  return panel::hub_frame_inflow(d, R, m_aero->kinematics().sense());
 }
 
 void AeroelasticSolver::advance() {

@@ -44,11 +44,13 @@
 // go with the free stream, Glauert's uniform momentum inflow of the last step's thrust
 // (panel/momentum_inflow.hpp) and the blades' field, the rigid wake of classical rotor analysis
 // (Landgrebe's). With schedule.early_wake_inflow: drees that inflow varies over the disc as
-// Drees' linear fit does, more at the back than at the front (in a slow descent the front even
-// sees an upwash), and past the disc's edge the wake keeps the edge's value. The blades still see
-// all of it. Without the all-pairs sum the transient costs a small part of a free-wake step (on the
-// HART II mesh at 1 deg steps some 150 000 particles live in the cube), and at the start revolution
-// the particles in the cube become the free wake's first part.
+// Drees' linear fit does, more at the back than at the front (in edgewise flight kx > 1: an
+// upwash at the front), held beyond a square round the disc (panel::hub_frame_inflow). Its
+// gradient also turns the particles' strengths, as any velocity field the particles move in
+// does through the stretching term. The blades still see all of it. Without the all-pairs sum the
+// transient costs a small part of a free-wake step (on the HART II mesh at 1 deg steps some 150 000
+// particles live in the cube), and at the start revolution the particles in the cube become the
+// free wake's first part.
 //
 // Lag damping. The beam has no structural damping and the aerodynamic damping of lag is weak,
 // so the first lag mode (below 1.5/rev on a soft-in-plane hingeless blade, 1.15/rev for the

@@ -42,4 +42,14 @@ LinearInflow drees_inflow(double thrust, double rho, double area, const Vec3& v,
   return f;
 }
 
+particles::LinearFlow hub_frame_inflow(const LinearInflow& d, double R, int sense) {
+  particles::LinearFlow f;
+  f.u0_m_s = Vec3{0.0, 0.0, -d.v0_m_s};
+  f.gradient_1_s[2][0] = -d.v0_m_s * d.kx / R;
+  f.gradient_1_s[2][1] = -d.v0_m_s * d.ky * sense / R;
+  f.clamp_lo = Vec3{-R, -R, -particles::LinearFlow::kUnbounded};
+  f.clamp_hi = Vec3{R, R, particles::LinearFlow::kUnbounded};
+  return f;
+}
+
 }  // namespace rw::panel

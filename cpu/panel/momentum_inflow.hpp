@@ -3,6 +3,7 @@
 // 4.1): T = 2 rho A v_i |V - v_i n|, with V the free stream met by the rotor (hub frame) and n the
 // unit thrust direction. It reduces to momentum theory's sqrt(T / (2 rho A)) in hover and to
 // T / (2 rho A V) at speed. It is what moves the prescribed early wake down through the disc.
+#include "common/particle_fields.hpp"
 #include "common/vec3.hpp"
 
 namespace rw::panel {
@@ -26,5 +27,12 @@ struct LinearInflow {
 LinearInflow drees_inflow(double thrust_n, double density_kg_m3, double disc_area_m2,
                           const Vec3& free_stream_m_s, const Vec3& thrust_direction,
                           double tip_speed_m_s);
+
+// That inflow as a velocity field in the hub frame (rotor_kinematics.hpp: z along the shaft, x
+// downstream, y = sense r sin psi): w = -v0 (1 + kx x / R + ky sense y / R). x and y are clamped
+// to [-R, R], so past a square of side 2R round the hub the wake keeps the square's edge value;
+// between the disc's edge and the square's corners the fit is extrapolated (at mu = 0.15 up to
+// 2.45 v0 at the back of the retreating side, against 2.2 v0 on the disc).
+particles::LinearFlow hub_frame_inflow(const LinearInflow& inflow, double radius_m, int sense);
 
 }  // namespace rw::panel

@@ -162,7 +162,8 @@ class RotorSolver {
                          const std::vector<double>& geometry_signature);
   void compute_loads(const std::vector<Vec3>& wake_velocity, const std::vector<double>& dgdt);
   std::vector<Vec3> collocation_points() const;
-  // transport: the velocity added to the field (free stream, and the inflow of a prescribed wake).
+  // transport: the uniform velocity added to the field (free stream, and the uniform part of a
+  // prescribed wake's inflow; the rest comes with the field).
   void wake_step(double t, const Vec3& transport, bool free_wake);
 
   Case m_case;

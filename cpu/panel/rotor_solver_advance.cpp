@@ -7,7 +7,6 @@
 #include <numbers>
 
 #include "common/error.hpp"
-#include "common/linear_flow.hpp"
 #include "common/particle_stability.hpp"
 #include "cpu/panel/rotor_solver.hpp"
 #include "cpu/panel/surface_crossing.hpp"
@@ -39,15 +38,12 @@ double seconds_since(Clock::time_point& t) {
 // Adds the non-uniform part of a prescribed inflow (all but u0) at the points.
 void add_inflow_gradient_part(const particles::LinearFlow& f, std::span<const Vec3> points,
                               std::span<Vec3> velocity) {
-  double u0[3] = {0.0, 0.0, 0.0}, L[9], lo[3], hi[3], u[3], g[9];
-  for (int r = 0; r < 3; ++r) {
-    lo[r] = f.clamp_lo[r];
-    hi[r] = f.clamp_hi[r];
-    for (int c = 0; c < 3; ++c) L[3 * r + c] = f.gradient_1_s[r][c];
-  }
+  particles::FlatLinearFlow<double> a = particles::flatten<double>(f);
+  a.u0[0] = a.u0[1] = a.u0[2] = 0.0;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double p[3] = {points[k].x, points[k].y, points[k].z};
-    particles::linear_flow_at(u0, L, lo, hi, p, u, g);
+    double u[3], g[9];
+    particles::linear_flow_at(a, p, u, g);
     velocity[k] += Vec3{u[0], u[1], u[2]};
   }
 }

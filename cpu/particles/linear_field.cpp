@@ -1,5 +1,4 @@
 // Linear background flow on the CPU backend (host pointers).
-#include "common/linear_flow.hpp"
 #include "common/particle_fields.hpp"
 
 namespace rw::particles {
@@ -7,21 +6,14 @@ namespace {
 
 class CpuLinearField final : public ExternalField {
  public:
-  explicit CpuLinearField(const LinearFlow& f) {
-    for (int r = 0; r < 3; ++r) {
-      m_u0[r] = f.u0_m_s[r];
-      m_lo[r] = f.clamp_lo[r];
-      m_hi[r] = f.clamp_hi[r];
-      for (int c = 0; c < 3; ++c) m_L[3 * r + c] = f.gradient_1_s[r][c];
-    }
-  }
+  explicit CpuLinearField(const LinearFlow& f) : m_flow(flatten<double>(f)) {}
   void add_velocity(const ParticleArraysView& p, const MutableVelocityView& out, bool want_gradient,
                     double, void*) override {
     float* o[3] = {out.u, out.v, out.w};
     for (std::size_t i = 0; i < p.count; ++i) {
       const double x[3] = {p.x[i], p.y[i], p.z[i]};
       double u[3], g[9];
-      linear_flow_at(m_u0, m_L, m_lo, m_hi, x, u, g);
+      linear_flow_at(m_flow, x, u, g);
       for (int r = 0; r < 3; ++r) o[r][i] += float(u[r]);
       if (want_gradient)
         for (int k = 0; k < 9; ++k) out.grad[k][i] += float(g[k]);
@@ -29,7 +21,7 @@ class CpuLinearField final : public ExternalField {
   }
 
  private:
-  double m_u0[3], m_L[9], m_lo[3], m_hi[3];
+  FlatLinearFlow<double> m_flow;
 };
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cub/device/device_select.cuh>
 
-#include "common/linear_flow.hpp"
 #include "common/particle_relaxation.hpp"
 #include "common/particle_stability.hpp"
 #include "common/vec3.hpp"
@@ -180,19 +179,14 @@ struct EnergyOf {
   }
 };
 
-struct LinearFlowArgs {
-  float u0[3];
-  float L[9];
-  float lo[3], hi[3];
-};
-
 __global__ void linear_flow_kernel(const float* x, const float* y, const float* z, std::size_t n,
-                                   LinearFlowArgs a, float* u, float* v, float* w, MutPtr9 g) {
+                                   FlatLinearFlow<float> a, float* u, float* v, float* w,
+                                   MutPtr9 g) {
   const std::size_t i = std::size_t(blockIdx.x) * blockDim.x + threadIdx.x;
   if (i >= n) return;
   const float p[3] = {x[i], y[i], z[i]};
   float vel[3], grad[9];
-  linear_flow_at(a.u0, a.L, a.lo, a.hi, p, vel, grad);
+  linear_flow_at(a, p, vel, grad);
   u[i] += vel[0];
   v[i] += vel[1];
   w[i] += vel[2];
@@ -322,16 +316,9 @@ double reduce_energy(const float* const f[7], const float* u, const float* v, co
 }
 
 void add_linear_flow(const float* x, const float* y, const float* z, std::size_t n,
-                     const float u0[3], const float L[9], const float lo[3], const float hi[3],
-                     float* u, float* v, float* w, float* const grad[9], cudaStream_t stream) {
+                     const FlatLinearFlow<float>& a, float* u, float* v, float* w,
+                     float* const grad[9], cudaStream_t stream) {
   if (n == 0) return;
-  LinearFlowArgs a;
-  for (int k = 0; k < 3; ++k) {
-    a.u0[k] = u0[k];
-    a.lo[k] = lo[k];
-    a.hi[k] = hi[k];
-  }
-  for (int k = 0; k < 9; ++k) a.L[k] = L[k];
   MutPtr9 g;
   for (int k = 0; k < 9; ++k) g.p[k] = grad ? grad[k] : nullptr;
   linear_flow_kernel<<<blocks_for(n), kBlock, 0, stream>>>(x, y, z, n, a, u, v, w, g);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "common/linear_flow.hpp"
 #include "common/particle_types.hpp"
 #include "gpu/particles/device_buffer.cuh"
 
@@ -69,7 +70,7 @@ double reduce_energy(const float* const f[7], const float* u, const float* v, co
 // Linear background flow u = u0 + L x, x clamped to the box [lo, hi] (common/linear_flow.hpp),
 // added at the points; its gradient added when grad[0].
 void add_linear_flow(const float* x, const float* y, const float* z, std::size_t n,
-                     const float u0[3], const float L[9], const float lo[3], const float hi[3],
-                     float* u, float* v, float* w, float* const grad[9], cudaStream_t stream);
+                     const FlatLinearFlow<float>& flow, float* u, float* v, float* w,
+                     float* const grad[9], cudaStream_t stream);
 
 }  // namespace rw::particles::gpu

@@ -86,6 +86,11 @@ TEST(CaseReader, EarlyWakeInflowIsUniformOrDrees) {
             Schedule::EarlyWakeInflow::drees);
   expect_error<InputError>([&] { read_case(hart2, {"schedule.early_wake_inflow=linear"}); },
                            {"schedule.early_wake_inflow", "uniform", "drees"});
+  expect_error<InputError>(
+      [&] {
+        read_case(hart2, {"schedule.early_wake=free", "schedule.early_wake_inflow=drees"});
+      },
+      {"schedule.early_wake_inflow", "early_wake: free"});
 }
 
 TEST(CaseReader, StationsMustIncrease) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "cpu/panel/momentum_inflow.hpp"
 
@@ -65,6 +66,40 @@ TEST(MomentumInflow, DreesCoefficientsFollowTheWakeSkewAngle) {
   ASSERT_LT(d.v0_m_s, V * std::sin(a));
   EXPECT_NEAR(d.kx, 4.0 / 3.0 * (1.0 - 1.8 * mu_d * mu_d), 1e-12);
   EXPECT_NEAR(d.ky, -2.0 * mu_d, 1e-12);
+}
+
+// In the hub frame (x downstream, y = sense r sin psi) Drees' inflow is largest at the back of the
+// disc and, kx > 0 and ky < 0, smaller on the advancing side: +y counter-clockwise, -y clockwise.
+// Beyond the square of side 2R it keeps the edge's value. 1e-6 m/s: the values, made in double,
+// are rounded once to FP32 (half an ulp of 7 m/s is 2.4e-7).
+TEST(MomentumInflow, DreesInflowInTheHubFrame) {
+  const LinearInflow d{3.0, 1.2, -0.3};
+  const double R = 2.0;
+  for (int sense : {1, -1}) {
+    auto field = particles::make_cpu_linear_field(hub_frame_inflow(d, R, sense));
+    const float px[] = {2.0f, -2.0f, 0.0f, 0.0f, 5.0f, 1.0f};
+    const float py[] = {0.0f, 0.0f, 2.0f, -2.0f, 0.0f, 0.0f};
+    const float pz[] = {0.0f, 0.0f, 0.0f, 0.0f, -1.0f, -3.0f};
+    particles::ParticleArraysView p;
+    p.x = px;
+    p.y = py;
+    p.z = pz;
+    p.count = 6;
+    std::vector<float> u(6, 0.0f), v(6, 0.0f), w(6, 0.0f);
+    particles::MutableVelocityView out;
+    out.u = u.data();
+    out.v = v.data();
+    out.w = w.data();
+    field->add_velocity(p, out, false, 0.0, nullptr);
+    EXPECT_NEAR(w[0], -3.0 * 2.2, 1e-6);                  // back
+    EXPECT_NEAR(w[1], -3.0 * -0.2, 1e-6);                 // front: upwash
+    EXPECT_NEAR(w[sense > 0 ? 2 : 3], -3.0 * 0.7, 1e-6);  // advancing side
+    EXPECT_NEAR(w[sense > 0 ? 3 : 2], -3.0 * 1.3, 1e-6);  // retreating side
+    EXPECT_NEAR(w[4], w[0], 1e-6);                        // held past the edge, at any height
+    EXPECT_NEAR(w[5], -3.0 * 1.6, 1e-6);
+    EXPECT_EQ(u[0], 0.0f);
+    EXPECT_EQ(v[2], 0.0f);
+  }
 }
 
 }  // namespace

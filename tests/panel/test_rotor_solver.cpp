@@ -240,7 +240,8 @@ TEST(RotorSolver, RelaxingEverySecondStepMatchesEveryStep) {
 // hover wake without it, w = -g clamp(x, +-R/2) moves every particle by -g clamp(x) tau down and
 // nowhere else, tau its age plus the part of the step before release its strip end flew
 // (between 0 and one step; a particle is placed along the convected strip, so a few start a
-// little after their birth time). Bounds [-0.25, 1.05] steps; measured -0.15 to 1.00. Zero
+// little after their birth time). Bounds [-0.25, 1.05] steps, and the latest above 0.5; measured
+// -0.15 to 1.00. Zero
 // collective: the weak wake (precone only) barely feels the displacement through the blades'
 // field (in-plane change 3e-6 m, bound 1e-5 m).
 TEST(RotorSolver, PrescribedInflowGradientMovesTheWakeWhereItSays) {
@@ -264,6 +265,7 @@ TEST(RotorSolver, PrescribedInflowGradientMovesTheWakeWhereItSays) {
   ASSERT_GT(a.size(), 400u);
   const double dt = graded.time() / 12;
   int clamped = 0;
+  double latest = -1.0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_LT(std::hypot(double(a.x[i] - b.x[i]), double(a.y[i] - b.y[i])), 1e-5) << i;
     const double cx = std::clamp(double(a.x[i]), -0.5 * R, 0.5 * R);
@@ -272,8 +274,11 @@ TEST(RotorSolver, PrescribedInflowGradientMovesTheWakeWhereItSays) {
     const double steps = ((a.z[i] - b.z[i]) / (-g * cx) - (graded.time() - a.birth_time[i])) / dt;
     EXPECT_GT(steps, -0.25) << i;
     EXPECT_LT(steps, 1.05) << i;
+    latest = std::max(latest, steps);
   }
   EXPECT_GT(clamped, 100);
+  // Without the markers' part no particle would carry more than its age (latest 0).
+  EXPECT_GT(latest, 0.5);
 }
 
 }  // namespace
