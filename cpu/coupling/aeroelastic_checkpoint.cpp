@@ -11,8 +11,8 @@ namespace {
 constexpr int kLoadValues = 12;  // force and moment, dead, components in a, per element
 // Version of the checkpoint's content (2: panel solver state saved directly, no re-seat data;
 // 3: the prescribed early wake's inflow thrust; 4: the last transferred loads; 5: a move of the
-// controls under way).
-constexpr int kCheckpointFormat = 5;
+// controls under way; 6: the stretching guard's reference).
+constexpr int kCheckpointFormat = 6;
 
 void put_particles(Checkpoint& cp, const std::string& key, const particles::ParticleArrays& a) {
   cp.put(key + ".x", std::span<const float>(a.x));
@@ -55,7 +55,7 @@ std::vector<Vec3> points(const std::vector<double>& v) {
 
 void put_aero_state(Checkpoint& cp, const panel::RotorSolverState& s) {
   const std::vector<double> clock{s.time, s.load_time, static_cast<double>(s.steps),
-                                  s.has_markers ? 1.0 : 0.0};
+                                  s.has_markers ? 1.0 : 0.0, s.strongest_release};
   cp.put("aero.clock", std::span<const double>(clock));
   cp.put("aero.gamma", std::span<const double>(s.gamma));
   cp.put("aero.gamma_prev", std::span<const double>(s.gamma_prev));
@@ -72,11 +72,12 @@ void put_aero_state(Checkpoint& cp, const panel::RotorSolverState& s) {
 panel::RotorSolverState get_aero_state(const Checkpoint& cp, const PitchControl& pitch) {
   panel::RotorSolverState s;
   const std::vector<double>& clock = cp.f64("aero.clock");
-  if (clock.size() != 4) throw InputError("checkpoint: aero.clock of unexpected size");
+  if (clock.size() != 5) throw InputError("checkpoint: aero.clock of unexpected size");
   s.time = clock[0];
   s.load_time = clock[1];
   s.steps = static_cast<int>(std::lround(clock[2]));
   s.has_markers = clock[3] != 0.0;
+  s.strongest_release = clock[4];
   s.gamma = cp.f64("aero.gamma");
   s.gamma_prev = cp.f64("aero.gamma_prev");
   s.strip_end = points(cp.f64("aero.strip_end"));

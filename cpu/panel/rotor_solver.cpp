@@ -261,6 +261,7 @@ RotorSolverState RotorSolver::state() const {
   s.gamma_prev = m_gamma_prev;
   s.has_markers = m_near.has_markers();
   s.control_move = m_kinematics.control_move();
+  s.strongest_release = m_strongest_release;
   for (int b = 0; b < blades(); ++b) {
     const auto& e = m_near.strip_end(b);
     s.strip_end.insert(s.strip_end.end(), e.begin(), e.end());
@@ -287,6 +288,7 @@ void RotorSolver::set_state(const RotorSolverState& s) {
   m_gamma = s.gamma;
   m_gamma_prev = s.gamma_prev;
   m_kinematics.resume_control_move(s.control_move);
+  m_strongest_release = s.strongest_release;
   if (!s.has_markers) return;
   // The near wake is rebuilt through its own interface, which offers no setter: a strip of zero
   // length on the saved far edges puts them back exactly (x + 0 = x); a release on them leaves the

@@ -48,6 +48,9 @@ struct RotorSolverState {
   std::vector<Vec3> strip_end;  // strip far edges (the pending line's nodes), ns + 1 a blade
   std::vector<Vec3> markers;    // convected markers, same layout
   RotorKinematics::ControlMove control_move;  // a move of the controls under way, if any
+  // The stretching guard's reference (m^3/s): rebuilt from the releases after a restart it would
+  // be that of the first one only, and a restart would stop on a wake the run had let pass.
+  double strongest_release = 0.0;
 };
 
 struct RotorLoads {
@@ -125,6 +128,8 @@ class RotorSolver {
   double dt() const { return m_dt; }
   // Particles put back on their side of a blade so far (wake.push_out_crossings).
   std::size_t crossings() const { return m_crossings; }
+  // max |alpha| of the particles released so far (m^3/s), the reference of wake.max_stretch.
+  double strongest_release() const { return m_strongest_release; }
   // Particles removed by far-wake merging so far (wake.merge_theta).
   std::size_t merged() const { return m_merged; }
   int steps() const { return m_steps; }
@@ -187,7 +192,6 @@ class RotorSolver {
   } m_next;  // prepare_next_step()
   std::vector<double> m_gamma, m_gamma_prev;
   // max |alpha| of all particles released so far (m^3/s): the reference of the stretching guard.
-  // Not part of the saved state: after a restart it is rebuilt from the releases that follow.
   double m_strongest_release = 0.0;
   std::size_t m_crossings = 0;  // particles put back after crossing a blade (surface_crossing.hpp)
   std::size_t m_merged = 0;

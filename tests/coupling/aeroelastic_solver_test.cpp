@@ -97,7 +97,8 @@ TEST(AeroelasticSolver, TrimUpdateKeepsThePanelState) {
 
 // Checkpoint after a few steps (mid-revolution, mid-ramp), restored into a fresh solver: the
 // next steps equal those of the uninterrupted solver bitwise (strengths, pending line, markers,
-// particles, clock and beams all come back; nothing is re-primed).
+// particles, clock, beams and the stretching guard's reference all come back; nothing is
+// re-primed).
 // `before` runs on the reference before the checkpoint (default: kBefore steps).
 void expect_restore_continues(const Case& c,
                               const std::function<void(AeroelasticSolver&)>& before = {}) {
@@ -112,6 +113,10 @@ void expect_restore_continues(const Case& c,
   back.restore(cp);
   EXPECT_EQ(back.steps(), ref.steps());
   EXPECT_EQ(back.time(), ref.time());
+  // The stretching guard's reference too: rebuilt from the releases after the restart alone, it
+  // would be 0 here and then that of one release, and could stop a wake the run let pass.
+  EXPECT_GT(ref.aero().strongest_release(), 0.0);
+  EXPECT_EQ(back.aero().strongest_release(), ref.aero().strongest_release());
   expect_identical(run_on(ref, kAfter), run_on(back, kAfter));
 }
 
