@@ -106,11 +106,12 @@ struct TrimTarget {
   double move_revolutions = 0.25;
   // Revolutions of free wake after which a trim met in the prescribed early wake takes up its
   // updates again (unset: the controls stay as that trim left them); none after the revolution
-  // before the last. The free wake moves the rotor off its target (HART II at 4 deg steps:
-  // 3115 N and hub moments -308 / -378 N m against 3300 N and 0 / 0, residual 5.7), but in the
-  // case's five free revolutions its start-up transient has not settled: at 2, two updates
-  // leave the last revolution at residual 4.8, with its 1/rev Cn M^2 nearer the measured and its
-  // 2 and 3/rev further off (perf/README.md, "Trim in the free wake: a relaxed Newton step").
+  // before the last. The free wake moves the rotor off its target and settles there within
+  // three revolutions (HART II at 4 deg steps: 3115 N and hub moments -308 / -378 N m against
+  // 3300 N and 0 / 0, residual 5.7). In the case's five free revolutions, at 2, two updates
+  // leave the last revolution at residual 4.8; with ten, at 4, five leave it at 2.66, the
+  // Jacobian met in the prescribed wake being off in the free wake's moment rows (perf/README.md,
+  // "Trim in the free wake: a relaxed Newton step" and "Ten free revolutions").
   std::optional<double> free_wake_retrim_after;
   // Part of the Newton step such an update takes, on the Jacobian the trim was met with: the
   // revolution after an update shows only part of it (trim_controller.hpp).
