@@ -58,7 +58,7 @@ TEST(MomentumInflow, DreesCoefficientsFollowTheWakeSkewAngle) {
   EXPECT_NEAR(e.ky, -0.3, 1e-12);
   EXPECT_NEAR(chi, 84.2 * std::numbers::pi / 180.0, 0.1 * std::numbers::pi / 180.0);
 
-  // 6 deg of shaft tilt back: 3.4 m/s up through the disc against an inflow of about 3.2 m/s.
+  // 6 deg of shaft tilt back: 3.4 m/s up through the disc against an inflow of about 3.3 m/s.
   const double a = 6.0 * std::numbers::pi / 180.0;
   const LinearInflow d =
       drees_inflow(T, rho, A, Vec3{V * std::cos(a), 0.0, V * std::sin(a)}, kUp, tip);
