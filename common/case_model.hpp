@@ -116,6 +116,10 @@ struct TrimTarget {
   // Part of the Newton step such an update takes, on the Jacobian the trim was met with: the
   // revolution after an update shows only part of it (trim_controller.hpp).
   double free_wake_retrim_relaxation = 0.5;
+  // Revolutions each such update's controls are flown before the next check. From 2 on, the
+  // check reads a response that has seen the move, and the trim's Jacobian is corrected by
+  // Broyden's secant between those settled responses (trim_controller.hpp).
+  int free_wake_retrim_hold = 1;
 };
 
 struct Operating {

@@ -234,6 +234,10 @@ Operating read_operating(MapReader& root) {
           t.number("free_wake_retrim_after", unit::rev, in_range(0.0, 1000.0));
     tt.free_wake_retrim_relaxation =
         t.number("free_wake_retrim_relaxation", unit::none, in_range(0.05, 1.0), 0.5);
+    tt.free_wake_retrim_hold = t.integer("free_wake_retrim_hold", 1, 10, 1);
+    if (tt.free_wake_retrim_hold > 1 && !tt.free_wake_retrim_after)
+      t.fail("free_wake_retrim_hold", "1 without free_wake_retrim_after (the trim is held)",
+             std::to_string(tt.free_wake_retrim_hold));
     t.finish();
     op.trim = tt;
   }

@@ -70,7 +70,8 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
                  TrimControls{c.operating.pitch.collective, c.operating.pitch.cyclic_cos,
                               c.operating.pitch.cyclic_sin},
                  estimated_trim_jacobian(c, s.flap_frequency()), t.tolerance, t.thrust * R,
-                 TrimController::kDefaultMaxStep, t.free_wake_retrim_relaxation);
+                 TrimController::kDefaultMaxStep, t.free_wake_retrim_relaxation,
+                 t.free_wake_retrim_hold > 1);
   }
   std::vector<double> signatures, trim_responses;
   acoustics::SurfaceSourceHistory last_sources;
@@ -193,11 +194,14 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     // Once trimmed, the controls are held; with operating.trim.free_wake_retrim_after set, from
     // that many revolutions of free wake on every revolution is checked against the target and
     // updated when off it (operating.trim.max_iterations counts the updates, not the checks).
-    // Updates in a free wake still developing feed its transient into the controls.
+    // Updates in a free wake still developing feed its transient into the controls. With
+    // operating.trim.free_wake_retrim_hold, only every that many revolutions.
     const std::optional<double> after =
         trim ? c.operating.trim->free_wake_retrim_after : std::nullopt;
-    const bool retrim = after && s.free_wake_active(step) && !last_next &&
-                        rev - c.schedule.wake_start_revolution >= *after - 1e-9;
+    const double since_after = after ? rev - c.schedule.wake_start_revolution - *after : -1.0;
+    const int hold = trim ? c.operating.trim->free_wake_retrim_hold : 1;
+    const bool retrim = after && s.free_wake_active(step) && !last_next && since_after >= -1e-9 &&
+                        std::fmod(since_after + 1e-9, hold) < 2e-9;
     const bool check = trim && (trim->met_once() ? retrim : !trim->converged());
     if (check && ramp_done && !done && trim->updates() < c.operating.trim->max_iterations) {
       const RotorResponse resp = response_of(mean);

@@ -18,6 +18,14 @@
 // of the roots of z^2 - (1 - w g a) z + w g (1 - a). At g = 1.6 and a = 0.6 they are a complex
 // pair for either w, of modulus sqrt(w g (1 - a)): 0.80 for w = 1, swinging through the target
 // and back, and 0.57 for w = 0.5, crossing it by about a tolerance (TrimController tests).
+//
+// Nor is g one number: at HART II's 4 deg steps the roll moment answered the cyclic a third as
+// strongly as the met Jacobian says, and the pitch moment as it says. A relaxed step then brings
+// the one row in and leaves the other. With the controls held for two revolutions between
+// updates, the second revolution has seen (nearly all of) the move, and a secant between two
+// such settled responses is a slope again: retrim_secant turns Broyden's update back on there,
+// from the second update of the trim taken up again (the first has no settled predecessor in the
+// same wake).
 #include <Eigen/Dense>
 #include <vector>
 
@@ -51,15 +59,18 @@ class TrimController {
   // moment_scale: N m that counts as much as the thrust tolerance times the target thrust
   // (typically thrust target times rotor radius). retrim_relaxation: w above; 1 here, the
   // case's operating.trim.free_wake_retrim_relaxation (default 0.5) in a coupled run.
+  // retrim_secant: Broyden's update also after met_once(), for responses fed only once settled
+  // (the case's operating.trim.free_wake_retrim_hold of 2 or more).
   TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
                  double tolerance, double moment_scale, double max_step_rad = kDefaultMaxStep,
-                 double retrim_relaxation = 1.0);
+                 double retrim_relaxation = 1.0, bool retrim_secant = false);
 
   // Feeds the response to the current controls; returns the next controls to fly.
   TrimControls update(const RotorResponse& measured);
 
   bool converged() const { return m_converged; }
-  // Met once: later updates keep the Jacobian and take retrim_relaxation of the Newton step.
+  // Met once: later updates take retrim_relaxation of the Newton step, and keep the Jacobian
+  // unless retrim_secant.
   bool met_once() const { return m_met_once; }
   const TrimControls& controls() const { return m_controls; }
   // Every response fed, a record each: control updates and the checks found within tolerance.
@@ -67,7 +78,7 @@ class TrimController {
   int updates() const { return updates_in(m_history); }
   const Eigen::Matrix3d& jacobian() const { return m_jacobian; }
   // Fraction of the last Broyden correction applied (1: all of it; less: Powell's damping);
-  // after met_once() no correction is made and it keeps the last one's.
+  // after met_once() without retrim_secant no correction is made and it keeps the last one's.
   double last_damping() const { return m_last_damping; }
   // max(|dT| / T*, |dMx| / scale, |dMy| / scale) / tolerance: below 1 means trimmed.
   double scaled_residual(const RotorResponse& r) const;
@@ -77,6 +88,7 @@ class TrimController {
   TrimControls m_controls;
   Eigen::Matrix3d m_jacobian;
   double m_tolerance, m_moment_scale, m_max_step, m_retrim_relaxation;
+  bool m_retrim_secant;
   bool m_converged = false;
   bool m_met_once = false;
   bool m_have_previous = false;

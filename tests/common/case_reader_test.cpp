@@ -79,6 +79,24 @@ TEST(CaseReader, FreeWakeRetrimRelaxationIsAPartOfTheStep) {
        "operating.trim.free_wake_retrim_relaxation"});
 }
 
+// Held for one revolution per free-wake update unless the case says otherwise; a hold without
+// the updates it spaces is an error, not a silent no-op.
+TEST(CaseReader, FreeWakeRetrimHoldSpacesTheUpdates) {
+  const std::string hart2 = kCases + "hart2_baseline.yaml";
+  EXPECT_EQ(read_case(hart2).data.operating.trim->free_wake_retrim_hold, 1);
+  EXPECT_EQ(read_case(hart2, {"operating.trim.free_wake_retrim_after=3",
+                              "operating.trim.free_wake_retrim_hold=2"})
+                .data.operating.trim->free_wake_retrim_hold,
+            2);
+  expect_error<InputError>(
+      [&] { read_case(hart2, {"operating.trim.free_wake_retrim_hold=2"}); },
+      {"operating.trim.free_wake_retrim_hold", "free_wake_retrim_after"});
+  expect_error<InputError>([&] {
+    read_case(hart2, {"operating.trim.free_wake_retrim_after=3",
+                      "operating.trim.free_wake_retrim_hold=0"});
+  }, {"operating.trim.free_wake_retrim_hold"});
+}
+
 TEST(CaseReader, EarlyWakeInflowIsUniformOrDrees) {
   const std::string hart2 = kCases + "hart2_baseline.yaml";
   EXPECT_EQ(read_case(hart2).data.schedule.early_wake_inflow, Schedule::EarlyWakeInflow::uniform);

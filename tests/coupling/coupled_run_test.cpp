@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "common/case_reader.hpp"
@@ -205,6 +206,33 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   EXPECT_EQ(resumed.last_residual, again.last_residual);
   for (const char* f : {"rotor.csv", "tip_deflection.csv", "trim.csv"})
     EXPECT_EQ(all_rows(part / f), all_rows(again_dir / f)) << f;
+}
+
+// operating.trim.free_wake_retrim_hold spaces the free-wake updates: held for two revolutions,
+// the trim taken up after one revolution of free wake (from revolution 5) checks revolutions 6
+// and 8, not 7, nor 9, the revolution before the last.
+TEST(CoupledRun, FreeWakeRetrimHoldSpacesTheChecks) {
+  Case c = reduced_hart2(10.0);
+  c.acoustics.enabled = false;
+  c.schedule.wake_start_revolution = 5.0;
+  c.operating.trim->tolerance = 0.05;
+  c.operating.trim->free_wake_retrim_after = 1.0;
+  c.operating.trim->free_wake_retrim_hold = 2;
+  const fs::path out = fresh_dir("trim_hold");
+  const CoupledRunSummary s = run_coupled(c, Backend::cpu, out);
+  const double period = 2.0 * std::numbers::pi / c.operating.omega;
+  std::vector<int> checked;
+  for (const auto& row : acoustics::test::read_csv_table((out / "trim.csv").string()))
+    checked.push_back(static_cast<int>(std::lround(row[0] / period)));
+  const auto met = std::find_if(s.trim_history.begin(), s.trim_history.end(),
+                                [](const TrimRecord& r) { return r.residual < 1.0; });
+  ASSERT_NE(met, s.trim_history.end());
+  const std::size_t first_met = met - s.trim_history.begin();
+  ASSERT_EQ(checked.size(), s.trim_history.size());
+  ASSERT_EQ(checked.size(), first_met + 3);
+  EXPECT_LE(checked[first_met], 5);
+  EXPECT_EQ(checked[first_met + 1], 6);
+  EXPECT_EQ(checked[first_met + 2], 8);
 }
 
 // A run stopped after its checkpoint at revolution 2 and restarted from it ends where the

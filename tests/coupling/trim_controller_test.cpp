@@ -185,5 +185,49 @@ TEST(TrimController, RelaxedRetrimFollowsAStifferLaggingWake) {
   EXPECT_LT(half.late_residual, 1.0);
 }
 
+// Taken up again under a free wake whose roll moment answers the controls 0.3 times as strongly
+// as the wake the trim was met in (HART II at 4 deg steps: about a third along the steps taken,
+// perf/README.md), thrust and pitch moment as it says, from the held controls 200 N light and
+// -330 / -380 N m off in roll and pitch (HART II's settled free wake). Each response is fed after
+// two revolutions of the controls, 0.84 of the way to the new ones (0.6 per revolution, as
+// above). Four updates: on the met Jacobian the roll row closes by about 0.7 of its error each
+// and stays off; with the secant between the settled responses it learns the weak row and meets
+// the target.
+TEST(TrimController, SettledSecantLearnsAWeakerRollResponse) {
+  const auto retrim = [](bool secant, double relaxation) {
+    TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, main_terms(1.0), 1e-2, 6600.0,
+                        TrimController::kDefaultMaxStep, relaxation, secant);
+    TrimControls c = trim.controls();
+    for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(model(c));
+    EXPECT_TRUE(trim.converged());
+    const Eigen::Matrix3d j_met = trim.jacobian();
+    const Eigen::Vector3d f_met = model(c).vec();
+    const Eigen::Vector3d offset(-200.0, -330.0, -380.0), answer(1.0, 0.3, 1.0);
+    Eigen::Vector3d last = c.vec();
+    const auto settled = [&](const TrimControls& now) {
+      const Eigen::Vector3d flown = 0.84 * now.vec() + 0.16 * last;
+      const Eigen::Vector3d f =
+          f_met + offset + answer.cwiseProduct(model(TrimControls::from(flown)).vec() - f_met);
+      return RotorResponse{f[0], f[1], f[2]};
+    };
+    for (int update = 0; update < 4; ++update) {
+      const TrimControls next = trim.update(settled(c));
+      last = c.vec();
+      c = next;
+    }
+    const double residual = trim.scaled_residual(settled(c));
+    std::printf("[ info ] secant %d, relaxation %.1f: residual after four updates %.2f\n",
+                int(secant), relaxation, residual);
+    if (!secant) EXPECT_EQ(trim.jacobian(), j_met);
+    return residual;
+  };
+  const double held_jacobian = retrim(false, 1.0), half_step = retrim(false, 0.5),
+               secant = retrim(true, 1.0);
+  // Measured: 1.95 on the met Jacobian, 5.18 on half its step, 0.59 with the secant.
+  EXPECT_GT(held_jacobian, 1.0);
+  EXPECT_GT(half_step, 1.0);
+  EXPECT_LT(secant, 1.0);
+}
+
 }  // namespace
 }  // namespace rw::coupling
