@@ -25,7 +25,10 @@
 // updates, the second revolution has seen (nearly all of) the move, and a secant between two
 // such settled responses is a slope again: retrim_secant turns Broyden's update back on there,
 // from the second update of the trim taken up again (the first has no settled predecessor in the
-// same wake).
+// same wake). On HART II itself two such secants did no better than the relaxed step: the free
+// wake turns the cyclic response (the pitch moment answers the lateral cyclic, not the
+// longitudinal one), and its revolution means scatter by about a moment tolerance
+// (perf/README.md, "Tried: updates two revolutions apart").
 #include <Eigen/Dense>
 #include <vector>
 
