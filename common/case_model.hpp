@@ -120,7 +120,8 @@ struct TrimTarget {
   // check reads a response that has seen the move, and the trim's Jacobian is corrected by
   // Broyden's secant between those settled responses (trim_controller.hpp). HART II at 4 deg
   // steps, ten free revolutions, hold 2 and full steps: residual 2.97 in the last revolution,
-  // no better than five relaxed updates (perf/README.md).
+  // no better than five relaxed updates: a move there takes three revolutions and more to
+  // settle (perf/README.md).
   int free_wake_retrim_hold = 1;
 };
 

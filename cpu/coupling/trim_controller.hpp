@@ -27,8 +27,8 @@
 // from the second update of the trim taken up again (the first has no settled predecessor in the
 // same wake). On HART II itself two such secants did no better than the relaxed step: the free
 // wake turns the cyclic response (the pitch moment answers the lateral cyclic, not the
-// longitudinal one), and its revolution means scatter by about a moment tolerance
-// (perf/README.md, "Tried: updates two revolutions apart").
+// longitudinal one), and its answer to a move takes three revolutions and more to settle, the
+// first overshooting (perf/README.md, "Tried: updates two revolutions apart").
 #include <Eigen/Dense>
 #include <vector>
 
