@@ -117,8 +117,8 @@ struct TrimTarget {
   // revolution after an update shows only part of it (trim_controller.hpp).
   double free_wake_retrim_relaxation = 0.5;
   // Revolutions each such update's controls are flown before the next check. From 2 on, the
-  // check reads a response that has seen the move, and the trim's Jacobian is corrected by
-  // Broyden's secant between those settled responses (trim_controller.hpp). HART II at 4 deg
+  // check reads a response that has seen more of the move, and the trim's Jacobian is corrected
+  // by Broyden's secant between those responses (trim_controller.hpp). HART II at 4 deg
   // steps, ten free revolutions, hold 2 and full steps: residual 2.97 in the last revolution,
   // no better than five relaxed updates: a move there takes three revolutions and more to
   // settle (perf/README.md).

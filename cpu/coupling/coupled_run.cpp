@@ -198,10 +198,13 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
     // operating.trim.free_wake_retrim_hold, only every that many revolutions.
     const std::optional<double> after =
         trim ? c.operating.trim->free_wake_retrim_after : std::nullopt;
-    const double since_after = after ? rev - c.schedule.wake_start_revolution - *after : -1.0;
+    // The first revolution checked ends at or after wake start + after (either may be a
+    // fraction of a revolution); the hold counts whole revolutions from it.
+    const int first_check =
+        after ? static_cast<int>(std::ceil(c.schedule.wake_start_revolution + *after - 1e-9)) : 0;
     const int hold = trim ? c.operating.trim->free_wake_retrim_hold : 1;
-    const bool retrim = after && s.free_wake_active(step) && !last_next && since_after >= -1e-9 &&
-                        std::fmod(since_after + 1e-9, hold) < 2e-9;
+    const bool retrim = after && s.free_wake_active(step) && !last_next && rev >= first_check &&
+                        (rev - first_check) % hold == 0;
     const bool check = trim && (trim->met_once() ? retrim : !trim->converged());
     if (check && ramp_done && !done && trim->updates() < c.operating.trim->max_iterations) {
       const RotorResponse resp = response_of(mean);

@@ -36,10 +36,10 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   if (res < 1.0) {
     // Held from here on. A later update (the trim taken up again under the free wake) keeps this
     // Jacobian, or with retrim_secant makes secants from its second on: never across the change
-    // of wake, hence no predecessor. See the header.
+    // of wake, hence no predecessor after the first meeting. See the header.
+    if (!m_met_once) m_have_previous = false;
     m_converged = true;
     m_met_once = true;
-    m_have_previous = false;
     return m_controls;
   }
   m_converged = false;

@@ -19,16 +19,17 @@
 // pair for either w, of modulus sqrt(w g (1 - a)): 0.80 for w = 1, swinging through the target
 // and back, and 0.57 for w = 0.5, crossing it by about a tolerance (TrimController tests).
 //
-// Nor is g one number: at HART II's 4 deg steps the roll moment answered the cyclic a third as
-// strongly as the met Jacobian says, and the pitch moment as it says. A relaxed step then brings
-// the one row in and leaves the other. With the controls held for two revolutions between
-// updates, the second revolution has seen (nearly all of) the move, and a secant between two
-// such settled responses is a slope again: retrim_secant turns Broyden's update back on there,
-// from the second update of the trim taken up again (the first has no settled predecessor in the
-// same wake). On HART II itself two such secants did no better than the relaxed step: the free
-// wake turns the cyclic response (the pitch moment answers the lateral cyclic, not the
-// longitudinal one), and its answer to a move takes three revolutions and more to settle, the
-// first overshooting (perf/README.md, "Tried: updates two revolutions apart").
+// Nor is g one number. Over the five relaxed updates of HART II at 4 deg steps the roll moment
+// moved a third as far as the met Jacobian said, the thrust and the pitch moment about as far
+// (perf/README.md, "Ten free revolutions"). A relaxed step then brings the one row in and leaves
+// the other. With the controls held for more than one revolution between updates, the response
+// read has seen more of the move, and a secant between two such responses is closer to a slope:
+// retrim_secant turns Broyden's update back on there, from the second update of the trim taken
+// up again (the first has no predecessor in the same wake). On HART II itself, two revolutions
+// apart, two such secants did no better than the relaxed step: the free wake turns the cyclic
+// response (the pitch moment answers the lateral cyclic, not the longitudinal one), and its
+// answer to a move takes three revolutions and more to settle, the first overshooting
+// (perf/README.md, "Tried: updates two revolutions apart").
 #include <Eigen/Dense>
 #include <vector>
 
@@ -62,8 +63,8 @@ class TrimController {
   // moment_scale: N m that counts as much as the thrust tolerance times the target thrust
   // (typically thrust target times rotor radius). retrim_relaxation: w above; 1 here, the
   // case's operating.trim.free_wake_retrim_relaxation (default 0.5) in a coupled run.
-  // retrim_secant: Broyden's update also after met_once(), for responses fed only once settled
-  // (the case's operating.trim.free_wake_retrim_hold of 2 or more).
+  // retrim_secant: Broyden's update also after met_once(), for responses fed two or more
+  // revolutions apart (the case's operating.trim.free_wake_retrim_hold of 2 or more).
   TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
                  double tolerance, double moment_scale, double max_step_rad = kDefaultMaxStep,
                  double retrim_relaxation = 1.0, bool retrim_secant = false);

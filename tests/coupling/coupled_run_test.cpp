@@ -209,14 +209,14 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
 }
 
 // operating.trim.free_wake_retrim_hold spaces the free-wake updates: held for two revolutions,
-// the trim taken up after one revolution of free wake (from revolution 5) checks revolutions 6
-// and 8, not 7, nor 9, the revolution before the last.
+// the trim taken up after half a revolution of free wake (from revolution 5) checks the first
+// revolution to end after it, 6, then 8, not 7, nor 9, the revolution before the last.
 TEST(CoupledRun, FreeWakeRetrimHoldSpacesTheChecks) {
   Case c = reduced_hart2(10.0);
   c.acoustics.enabled = false;
   c.schedule.wake_start_revolution = 5.0;
   c.operating.trim->tolerance = 0.05;
-  c.operating.trim->free_wake_retrim_after = 1.0;
+  c.operating.trim->free_wake_retrim_after = 0.5;
   c.operating.trim->free_wake_retrim_hold = 2;
   const fs::path out = fresh_dir("trim_hold");
   const CoupledRunSummary s = run_coupled(c, Backend::cpu, out);

@@ -186,13 +186,13 @@ TEST(TrimController, RelaxedRetrimFollowsAStifferLaggingWake) {
 }
 
 // Taken up again under a free wake whose roll moment answers the controls 0.3 times as strongly
-// as the wake the trim was met in (HART II at 4 deg steps: about a third along the steps taken,
-// perf/README.md), thrust and pitch moment as it says, from the held controls 200 N light and
-// -330 / -380 N m off in roll and pitch (HART II's settled free wake). Each response is fed after
-// two revolutions of the controls, 0.84 of the way to the new ones (0.6 per revolution, as
-// above). Four updates: on the met Jacobian the roll row closes by about 0.7 of its error each
-// and stays off; with the secant between the settled responses it learns the weak row and meets
-// the target.
+// as the wake the trim was met in (over HART II's five relaxed free-wake updates at 4 deg steps
+// the roll moment moved a third as far as the met Jacobian said, perf/README.md), thrust and
+// pitch moment as it says, from the held controls 200 N light and -330 / -380 N m off in roll
+// and pitch (HART II's settled free wake). Each response is fed after two revolutions of the
+// controls, 0.84 of the way to the new ones (0.6 per revolution, as above). Four updates: on the
+// met Jacobian the roll row closes by about 0.7 of its error each and stays off; with the secant
+// between those responses it learns the weak row and meets the target.
 TEST(TrimController, SettledSecantLearnsAWeakerRollResponse) {
   const auto retrim = [](bool secant, double relaxation) {
     TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, main_terms(1.0), 1e-2, 6600.0,
