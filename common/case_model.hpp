@@ -110,8 +110,8 @@ struct TrimTarget {
   // three revolutions (HART II at 4 deg steps: 3115 N and hub moments -308 / -378 N m against
   // 3300 N and 0 / 0, residual 5.7). In the case's five free revolutions, at 2, two updates
   // leave the last revolution at residual 4.8; with ten, at 4, five leave it at 2.66, the
-  // Jacobian met in the prescribed wake being off in the free wake's moment rows (perf/README.md,
-  // "Trim in the free wake: a relaxed Newton step" and "Ten free revolutions").
+  // Jacobian met in the prescribed wake being off in its moment rows, in either wake
+  // (perf/README.md, "Trim in the free wake: a relaxed Newton step", "Ten free revolutions").
   std::optional<double> free_wake_retrim_after;
   // Part of the Newton step such an update takes, on the Jacobian the trim was met with: the
   // revolution after an update shows only part of it (trim_controller.hpp).

@@ -26,10 +26,11 @@
 // read has seen more of the move, and a secant between two such responses is closer to a slope:
 // retrim_secant turns Broyden's update back on there, from the second update of the trim taken
 // up again (the first has no predecessor in the same wake). On HART II itself, two revolutions
-// apart, two such secants did no better than the relaxed step: the free wake turns the cyclic
-// response (the pitch moment answers the lateral cyclic, not the longitudinal one), and its
-// answer to a move takes three revolutions and more to settle, the first overshooting
-// (perf/README.md, "Tried: updates two revolutions apart").
+// apart, two such secants did no better than the relaxed step. Perturbed runs since show why:
+// the met Jacobian's hub-moment block is turned by 43 deg from the rotor's own, which the free
+// wake changes by 16 % at most and the flap-mode estimate the trim starts from matches to 14 %;
+// and a move takes three revolutions and more to settle, the first overshooting (perf/README.md,
+// "Tried: updates two revolutions apart").
 #include <Eigen/Dense>
 #include <vector>
 
