@@ -123,6 +123,12 @@ struct TrimTarget {
   // no better than five relaxed updates: a move there takes three revolutions and more to
   // settle (perf/README.md).
   int free_wake_retrim_hold = 1;
+  // The Jacobian such updates step on: "met" (false), the one the trim was met with, corrected
+  // by secants from a hold of 2; or "estimate" (true), the flap-mode estimate the trim started
+  // from, without secants. Perturbed runs of HART II at 4 deg steps measured the rotor's own
+  // hub-moment columns, in either wake: the met Jacobian's are turned 43 deg from them, the
+  // estimate's lie within 14 % (perf/README.md, "Tried: updates two revolutions apart").
+  bool free_wake_retrim_on_estimate = false;
 };
 
 struct Operating {

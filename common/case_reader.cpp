@@ -238,6 +238,8 @@ Operating read_operating(MapReader& root) {
     if (tt.free_wake_retrim_hold > 1 && !tt.free_wake_retrim_after)
       t.fail("free_wake_retrim_hold", "1 without free_wake_retrim_after (the trim is held)",
              std::to_string(tt.free_wake_retrim_hold));
+    tt.free_wake_retrim_on_estimate =
+        t.choice("free_wake_retrim_jacobian", {"met", "estimate"}, "met") == "estimate";
     t.finish();
     op.trim = tt;
   }

@@ -58,12 +58,18 @@ Eigen::Matrix3d estimated_trim_jacobian(const Case& c, double flap_frequency) {
     along = p * p / d;
     across = p * g / d;
   }
+  const double collective_share =
+      2.0 * mu * R * integral(r0, R, [e](double r) { return r * (r - e); }) / pitch_arm;
+  const double disc = rho * pi * R * R * std::pow(omega * R, 2) * sigma * a;
   Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
-  j(0, 0) = rho * pi * R * R * std::pow(omega * R, 2) * sigma * a / 6.0 * (1.0 + 1.5 * mu * mu);
+  j(0, 0) = disc / 6.0 * (1.0 + 1.5 * mu * mu);
+  j(0, 2) = disc * mu / 4.0;
   j(1, 1) = s * moment * across;
   j(1, 2) = s * moment * along;
   j(2, 1) = -moment * along;
   j(2, 2) = moment * across;
+  j(1, 0) = collective_share * j(1, 2);
+  j(2, 0) = collective_share * j(2, 2);
   return j;
 }
 

@@ -66,12 +66,15 @@ CoupledRunSummary run_coupled(const Case& c, Backend backend, const fs::path& ou
   std::optional<TrimController> trim;
   if (c.operating.trim) {
     const TrimTarget& t = *c.operating.trim;
+    const Eigen::Matrix3d estimate = estimated_trim_jacobian(c, s.flap_frequency());
+    // Secants correct the met Jacobian; the estimate is kept, secants read across unsettled
+    // revolutions having taken the met one away from the rotor's own (trim_controller.hpp).
+    RetrimPolicy retrim{t.free_wake_retrim_relaxation, t.free_wake_retrim_hold > 1, std::nullopt};
+    if (t.free_wake_retrim_on_estimate) retrim = {t.free_wake_retrim_relaxation, false, estimate};
     trim.emplace(RotorResponse{t.thrust, t.roll_moment, t.pitch_moment},
                  TrimControls{c.operating.pitch.collective, c.operating.pitch.cyclic_cos,
                               c.operating.pitch.cyclic_sin},
-                 estimated_trim_jacobian(c, s.flap_frequency()), t.tolerance, t.thrust * R,
-                 TrimController::kDefaultMaxStep, t.free_wake_retrim_relaxation,
-                 t.free_wake_retrim_hold > 1);
+                 estimate, t.tolerance, t.thrust * R, TrimController::kDefaultMaxStep, retrim);
   }
   std::vector<double> signatures, trim_responses;
   acoustics::SurfaceSourceHistory last_sources;

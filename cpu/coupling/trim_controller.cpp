@@ -7,15 +7,14 @@ namespace rw::coupling {
 
 TrimController::TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
                                double tolerance, double moment_scale, double max_step_rad,
-                               double retrim_relaxation, bool retrim_secant)
+                               RetrimPolicy retrim)
     : m_target(target.vec()),
       m_controls(start),
       m_jacobian(std::move(jacobian)),
       m_tolerance(tolerance),
       m_moment_scale(moment_scale),
       m_max_step(max_step_rad),
-      m_retrim_relaxation(retrim_relaxation),
-      m_retrim_secant(retrim_secant) {}
+      m_retrim(std::move(retrim)) {}
 
 double TrimController::scaled_residual(const RotorResponse& r) const {
   const Eigen::Vector3d d = r.vec() - m_target;
@@ -35,15 +34,19 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   m_history.push_back({int(m_history.size()), m_controls, measured, res});
   if (res < 1.0) {
     // Held from here on. A later update (the trim taken up again under the free wake) keeps this
-    // Jacobian, or with retrim_secant makes secants from its second on: never across the change
-    // of wake, hence no predecessor after the first meeting. See the header.
-    if (!m_met_once) m_have_previous = false;
+    // Jacobian (or the policy's), and with the policy's secant makes secants from its second on:
+    // never across the change of wake, hence no predecessor after the first meeting. See the
+    // header.
+    if (!m_met_once) {
+      m_have_previous = false;
+      if (m_retrim.jacobian) m_jacobian = *m_retrim.jacobian;
+    }
     m_converged = true;
     m_met_once = true;
     return m_controls;
   }
   m_converged = false;
-  if (m_have_previous && (!m_met_once || m_retrim_secant)) {
+  if (m_have_previous && (!m_met_once || m_retrim.secant)) {
     // Broyden's "good" update: the secant condition J dx = df along the last step only, damped
     // after Powell (1970) so that the determinant keeps its sign and shrinks by at most
     // kPowellSigma. A revolution's response carries the wake's scatter; a secant across a short
@@ -74,7 +77,7 @@ TrimControls TrimController::update(const RotorResponse& measured) {
   m_prev_f = f;
   m_have_previous = true;
   Eigen::Vector3d step = m_jacobian.fullPivLu().solve(m_target - f);
-  if (m_met_once) step *= m_retrim_relaxation;
+  if (m_met_once) step *= m_retrim.relaxation;
   // Limit the change of pitch per update: the wake needs time to follow, and a wrong early
   // Jacobian must not throw the rotor into stall.
   const double largest = step.cwiseAbs().maxCoeff();

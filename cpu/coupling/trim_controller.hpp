@@ -30,8 +30,10 @@
 // the met Jacobian's hub-moment block is turned by 43 deg from the rotor's own, which the free
 // wake changes by 16 % at most and the flap-mode estimate the trim starts from matches to 14 %;
 // and a move takes three revolutions and more to settle, the first overshooting (perf/README.md,
-// "Tried: updates two revolutions apart").
+// "Tried: updates two revolutions apart"). RetrimPolicy::jacobian therefore lets the trim taken
+// up again start from a Jacobian of the caller's choice (the flap-mode estimate) instead.
 #include <Eigen/Dense>
+#include <optional>
 #include <vector>
 
 namespace rw::coupling {
@@ -57,25 +59,32 @@ struct TrimRecord {
 // Control updates in a trim history: the records off the target (residual 1 or more).
 int updates_in(const std::vector<TrimRecord>& history);
 
+// How a trim met once is taken up again (the header's comment says why each exists).
+struct RetrimPolicy {
+  double relaxation = 1.0;  // w above: the part of the Newton step taken
+  bool secant = false;      // Broyden's update for responses fed two or more revolutions apart
+  // Replaces the met Jacobian at the first meeting; unset, the met one is kept.
+  std::optional<Eigen::Matrix3d> jacobian;
+};
+
 class TrimController {
  public:
   static constexpr double kDefaultMaxStep = 2.0 * 0.0174533;  // rad, 2 deg
   // jacobian: d(thrust, roll, pitch) / d(collective, cyclic_cos, cyclic_sin), SI per rad.
   // moment_scale: N m that counts as much as the thrust tolerance times the target thrust
-  // (typically thrust target times rotor radius). retrim_relaxation: w above; 1 here, the
-  // case's operating.trim.free_wake_retrim_relaxation (default 0.5) in a coupled run.
-  // retrim_secant: Broyden's update also after met_once(), for responses fed two or more
-  // revolutions apart (the case's operating.trim.free_wake_retrim_hold of 2 or more).
+  // (typically thrust target times rotor radius). In a coupled run the retrim policy comes from
+  // the case's operating.trim.free_wake_retrim_relaxation, _hold (2 or more: secants) and
+  // _jacobian.
   TrimController(RotorResponse target, TrimControls start, Eigen::Matrix3d jacobian,
                  double tolerance, double moment_scale, double max_step_rad = kDefaultMaxStep,
-                 double retrim_relaxation = 1.0, bool retrim_secant = false);
+                 RetrimPolicy retrim = {});
 
   // Feeds the response to the current controls; returns the next controls to fly.
   TrimControls update(const RotorResponse& measured);
 
   bool converged() const { return m_converged; }
-  // Met once: later updates take retrim_relaxation of the Newton step, and keep the Jacobian
-  // unless retrim_secant.
+  // Met once: later updates take the policy's relaxation of the Newton step, on the met or the
+  // policy's Jacobian, corrected by secants only with the policy's secant.
   bool met_once() const { return m_met_once; }
   const TrimControls& controls() const { return m_controls; }
   // Every response fed, a record each: control updates and the checks found within tolerance.
@@ -83,7 +92,7 @@ class TrimController {
   int updates() const { return updates_in(m_history); }
   const Eigen::Matrix3d& jacobian() const { return m_jacobian; }
   // Fraction of the last Broyden correction applied (1: all of it; less: Powell's damping);
-  // after met_once() without retrim_secant no correction is made and it keeps the last one's.
+  // after met_once() without the policy's secant no correction is made and it keeps the last one's.
   double last_damping() const { return m_last_damping; }
   // max(|dT| / T*, |dMx| / scale, |dMy| / scale) / tolerance: below 1 means trimmed.
   double scaled_residual(const RotorResponse& r) const;
@@ -92,8 +101,8 @@ class TrimController {
   Eigen::Vector3d m_target;
   TrimControls m_controls;
   Eigen::Matrix3d m_jacobian;
-  double m_tolerance, m_moment_scale, m_max_step, m_retrim_relaxation;
-  bool m_retrim_secant;
+  double m_tolerance, m_moment_scale, m_max_step;
+  RetrimPolicy m_retrim;
   bool m_converged = false;
   bool m_met_once = false;
   bool m_have_previous = false;

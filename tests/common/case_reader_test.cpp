@@ -80,7 +80,8 @@ TEST(CaseReader, FreeWakeRetrimRelaxationIsAPartOfTheStep) {
 }
 
 // Held for one revolution per free-wake update unless the case says otherwise; a hold without
-// the updates it spaces is an error, not a silent no-op.
+// the updates it spaces is an error, not a silent no-op. The updates step on the met Jacobian
+// unless the case names the estimate.
 TEST(CaseReader, FreeWakeRetrimHoldSpacesTheUpdates) {
   const std::string hart2 = kCases + "hart2_baseline.yaml";
   EXPECT_EQ(read_case(hart2).data.operating.trim->free_wake_retrim_hold, 1);
@@ -95,6 +96,12 @@ TEST(CaseReader, FreeWakeRetrimHoldSpacesTheUpdates) {
     read_case(hart2, {"operating.trim.free_wake_retrim_after=3",
                       "operating.trim.free_wake_retrim_hold=0"});
   }, {"operating.trim.free_wake_retrim_hold"});
+  EXPECT_FALSE(read_case(hart2).data.operating.trim->free_wake_retrim_on_estimate);
+  EXPECT_TRUE(read_case(hart2, {"operating.trim.free_wake_retrim_jacobian=estimate"})
+                  .data.operating.trim->free_wake_retrim_on_estimate);
+  expect_error<InputError>(
+      [&] { read_case(hart2, {"operating.trim.free_wake_retrim_jacobian=fitted"}); },
+      {"operating.trim.free_wake_retrim_jacobian", "met", "estimate"});
 }
 
 TEST(CaseReader, EarlyWakeInflowIsUniformOrDrees) {

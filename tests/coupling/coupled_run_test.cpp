@@ -160,7 +160,9 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   Case c = reduced_hart2(8.0);
   c.acoustics.enabled = false;
   c.schedule.wake_start_revolution = 5.0;
-  c.operating.trim->tolerance = 0.05;
+  // Tight enough that the free wake's move shows: at 0.05 the estimate's advance-ratio terms
+  // leave the held run within tolerance to the end.
+  c.operating.trim->tolerance = 0.02;
   const fs::path held_dir = fresh_dir("trim_held"), again_dir = fresh_dir("trim_again");
   ASSERT_FALSE(c.operating.trim->free_wake_retrim_after);  // held by default
   const CoupledRunSummary held = run_coupled(c, Backend::cpu, held_dir);
@@ -173,10 +175,10 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
     std::printf("[ info ] %s: %zu records, last residual %.2f, thrust %.0f N, Mx %.0f, My %.0f\n",
                 r == &held ? "held" : "again", r->trim_history.size(), r->last_residual,
                 r->thrust_N, r->hub_moment_N_m[0], r->hub_moment_N_m[1]);
-  // Measured: met at revolution 5 (the last prescribed one) with residual 0.70; held, the last
-  // revolution reads 0.93 (thrust 1727 N against 1650); taken up again, revolution 6 reads 1.03
+  // Measured: met at revolution 5 (the last prescribed one) with residual 0.79; held, the last
+  // revolution reads 0.98 (thrust 1682 N against 1650); taken up again, revolution 6 reads 1.27
   // and takes half a Newton step (operating.trim.free_wake_retrim_relaxation), and the last reads
-  // 0.40 (0.14 after a full step).
+  // 0.56 (0.34 after a full step).
   const auto first_met = [](const CoupledRunSummary& r) {
     std::size_t k = 0;
     while (k < r.trim_history.size() && r.trim_history[k].residual >= 1.0) ++k;
@@ -190,10 +192,10 @@ TEST(CoupledRun, TrimTakenUpAgainInTheFreeWake) {
   EXPECT_EQ(first_met(again), first_met(held));
   ASSERT_EQ(again.trim_history.size(), held.trim_history.size() + 1);
   EXPECT_GE(again.trim_history.back().residual, 1.0);
-  EXPECT_LT(again.last_residual, 0.5 * held.last_residual);
+  EXPECT_LT(again.last_residual, 0.75 * held.last_residual);
   EXPECT_LT(again.last_residual, 1.0);
-  // Half a step, not a whole one: the whole step leaves 0.14.
-  EXPECT_GT(again.last_residual, 0.25);
+  // Half a step, not a whole one: the whole step leaves 0.34.
+  EXPECT_GT(again.last_residual, 0.45);
 
   // Restarted from revolution 5's checkpoint in a copy of the run's folder, to the end.
   const fs::path part = fresh_dir("trim_part");

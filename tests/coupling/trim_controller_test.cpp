@@ -151,7 +151,7 @@ TEST(TrimController, RelaxedRetrimFollowsAStifferLaggingWake) {
   };
   const auto retrim = [](double relaxation) {
     TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, main_terms(1.0), 1e-2, 6600.0,
-                        TrimController::kDefaultMaxStep, relaxation);
+                        TrimController::kDefaultMaxStep, {relaxation, false, std::nullopt});
     TrimControls c = trim.controls();
     for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(model(c));
     EXPECT_TRUE(trim.converged());
@@ -196,7 +196,7 @@ TEST(TrimController, RelaxedRetrimFollowsAStifferLaggingWake) {
 TEST(TrimController, SettledSecantLearnsAWeakerRollResponse) {
   const auto retrim = [](bool secant, double relaxation) {
     TrimController trim({3300.0, 0.0, 0.0}, {0.02, 0.0, 0.0}, main_terms(1.0), 1e-2, 6600.0,
-                        TrimController::kDefaultMaxStep, relaxation, secant);
+                        TrimController::kDefaultMaxStep, {relaxation, secant, std::nullopt});
     TrimControls c = trim.controls();
     for (int k = 0; k < 15 && !trim.converged(); ++k) c = trim.update(model(c));
     EXPECT_TRUE(trim.converged());
@@ -218,7 +218,9 @@ TEST(TrimController, SettledSecantLearnsAWeakerRollResponse) {
     const double residual = trim.scaled_residual(settled(c));
     std::printf("[ info ] secant %d, relaxation %.1f: residual after four updates %.2f\n",
                 int(secant), relaxation, residual);
-    if (!secant) EXPECT_EQ(trim.jacobian(), j_met);
+    if (!secant) {
+      EXPECT_EQ(trim.jacobian(), j_met);
+    }
     return residual;
   };
   const double held_jacobian = retrim(false, 1.0), half_step = retrim(false, 0.5),
@@ -227,6 +229,60 @@ TEST(TrimController, SettledSecantLearnsAWeakerRollResponse) {
   EXPECT_GT(held_jacobian, 1.0);
   EXPECT_GT(half_step, 1.0);
   EXPECT_LT(secant, 1.0);
+}
+
+// Taken up again on the rotor's own Jacobian columns, as perturbed runs of HART II at 4 deg steps
+// measured them in the free wake (perf/README.md, "Tried: updates two revolutions apart"; the
+// collective's column, not measured, is the estimate's), from its settled free wake under the
+// held controls (3115 N, -308 / -378 N m). Each response is read after three revolutions of the
+// controls, 0.94 of the way to them (0.6 per revolution, as above). Two updates, as ten free
+// revolutions leave room for: on the met Jacobian (its cyclic columns as measured, turned 43 deg
+// from the rotor's), with secants, the moments stay off; on the flap-mode estimate the trim
+// started from (within 14 % of the rotor's), without, the target is met.
+TEST(TrimController, RetrimOnTheEstimateMeetsTheRotorsOwnColumns) {
+  const auto per_deg = [](std::initializer_list<double> rows) {
+    Eigen::Matrix3d j;
+    auto it = rows.begin();
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) j(r, k) = *it++ / to_rad(1.0);
+    return j;
+  };
+  const Eigen::Matrix3d rotor = per_deg({819.2, 74.0, 146.0,  //
+                                         85.0, 277.0, 186.0,  //
+                                         101.5, -252.0, 244.0});
+  const Eigen::Matrix3d met = per_deg({819.2, -47.0, 175.0,  //
+                                       85.0, 164.0, 358.0,   //
+                                       101.5, -660.0, -12.0});
+  const Eigen::Matrix3d estimate = per_deg({819.2, 0.0, 178.7,   //
+                                            85.0, 265.3, 222.0,  //
+                                            101.5, -222.0, 265.3});
+  const RotorResponse target{3300.0, 0.0, 0.0};
+  const Eigen::Vector3d offset(-185.0, -308.0, -378.0);
+  const auto retrim = [&](RetrimPolicy policy) {
+    TrimController trim(target, {}, met, 1e-2, 6600.0, TrimController::kDefaultMaxStep, policy);
+    trim.update(target);  // met in the prescribed wake
+    EXPECT_TRUE(trim.met_once());
+    Eigen::Vector3d last = Eigen::Vector3d::Zero();
+    TrimControls c = trim.controls();
+    const auto settled = [&](const TrimControls& now) {
+      const Eigen::Vector3d f = target.vec() + offset + rotor * (0.936 * now.vec() + 0.064 * last);
+      return RotorResponse{f[0], f[1], f[2]};
+    };
+    for (int update = 0; update < 2; ++update) {
+      const TrimControls next = trim.update(settled(c));
+      last = c.vec();
+      c = next;
+    }
+    return trim.scaled_residual(settled(c));
+  };
+  const double on_met = retrim({1.0, true, std::nullopt}),
+               on_estimate = retrim({1.0, false, estimate});
+  std::printf(
+      "[ info ] residual after two updates: %.2f on the met Jacobian, %.2f on the estimate\n",
+      on_met, on_estimate);
+  // Measured: 5.79 on the met Jacobian, 0.19 on the estimate.
+  EXPECT_GT(on_met, 1.0);
+  EXPECT_LT(on_estimate, 1.0);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// The trim's starting Jacobian against the coupled rotor's own response to cyclic pitch.
+// The trim's starting Jacobian against the coupled rotor's own response to collective and cyclic
+// pitch.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,12 +18,18 @@ namespace {
 using test::fresh_dir;
 using test::reduced_hart2;
 
-// Hub roll and pitch moments as one complex number, Mx + i My: a response to theta_1s (or, turned
-// by -90 deg, to theta_1c) is then a magnitude and a phase from the rigid blade's direction.
-std::complex<double> hub_moment(const Case& c, const char* name) {
+struct Response {
+  double thrust;  // N
+  // Hub roll and pitch moments as one complex number, Mx + i My: a response to theta_1s (or,
+  // turned by -90 deg, to theta_1c) is then a magnitude and a phase from the rigid blade's
+  // direction.
+  std::complex<double> moment;
+};
+
+Response response(const Case& c, const char* name) {
   const CoupledRunSummary r = run_coupled(c, Backend::cpu, fresh_dir(name));
   EXPECT_TRUE(r.divergence.empty()) << r.divergence;
-  return {r.hub_moment_N_m[0], r.hub_moment_N_m[1]};
+  return {r.thrust_N, {r.hub_moment_N_m[0], r.hub_moment_N_m[1]}};
 }
 
 TEST(TrimJacobian, RigidBladesGiveTheBladeElementMomentStraightAcross) {
@@ -51,26 +58,31 @@ TEST(TrimJacobian, RigidBladesGiveTheBladeElementMomentStraightAcross) {
   EXPECT_NEAR(flap_inertia(c), mass * std::pow(R - e, 3) / 3.0, 1e-12);
 }
 
-TEST(TrimJacobian, FlapEstimateFollowsTheCoupledRotorsHubMomentResponse) {
-  // The reduced HART II rotor, untrimmed, in its prescribed wake (where the trim runs in the full
-  // case): the mean hub moments of the 4th revolution, once the flap transient of the ramp has
-  // died out (the mode is damped some 30 % of critical by the air), for a 0.5 deg step in each
-  // cyclic.
+// The reduced HART II rotor, untrimmed, in its prescribed wake (where the trim runs in the full
+// case): the mean loads of the 4th revolution, once the flap transient of the ramp has died out
+// (the mode is damped some 30 % of critical by the air). Steps of 0.5 deg.
+Case untrimmed_reduced_hart2() {
   Case c = reduced_hart2(4.0);
   c.operating.trim.reset();
   c.acoustics.enabled = false;
   c.schedule.wake_start_revolution = 10.0;
   c.schedule.checkpoint_every_revolutions = 0.0;
-  const double step = to_rad(0.5);
-  const std::complex<double> base = hub_moment(c, "jacobian_base");
+  return c;
+}
+constexpr double kStepDeg = 0.5;
+
+TEST(TrimJacobian, FlapEstimateFollowsTheCoupledRotorsHubMomentResponse) {
+  const Case c = untrimmed_reduced_hart2();
+  const double step = to_rad(kStepDeg);
+  const std::complex<double> base = response(c, "jacobian_base").moment;
   Case cc = c, cs = c;
   cc.operating.pitch.cyclic_cos += step;
   cs.operating.pitch.cyclic_sin += step;
   const std::complex<double> i(0.0, 1.0);
   // s = +1 (counter-clockwise): theta_1s rolls the rigid rotor (+Mx), theta_1c pitches it (-My).
   ASSERT_FALSE(c.rotor.clockwise);
-  const std::complex<double> to_sin = (hub_moment(cs, "jacobian_sin") - base) / step;
-  const std::complex<double> to_cos = (hub_moment(cc, "jacobian_cos") - base) / step / (-i);
+  const std::complex<double> to_sin = (response(cs, "jacobian_sin").moment - base) / step;
+  const std::complex<double> to_cos = (response(cc, "jacobian_cos").moment - base) / step / (-i);
 
   const AeroelasticSolver solver(c, Backend::cpu);
   const Eigen::Matrix3d j = estimated_trim_jacobian(c, solver.flap_frequency());
@@ -89,6 +101,39 @@ TEST(TrimJacobian, FlapEstimateFollowsTheCoupledRotorsHubMomentResponse) {
     EXPECT_NEAR(std::abs(coupled) / std::abs(estimate), 1.0, 0.3);
     EXPECT_NEAR(deg(coupled), deg(estimate), 15.0);
   }
+}
+
+// The advance ratio's terms (mu 0.15): thrust from lateral cyclic, and hub moments from collective,
+// which lifts the advancing side more.
+TEST(TrimJacobian, AdvanceRatioTermsFollowTheCoupledRotor) {
+  const Case c = untrimmed_reduced_hart2();
+  const double step = to_rad(kStepDeg);
+  const Response base = response(c, "jacobian_mu_base");
+  Case c0 = c, cs = c;
+  c0.operating.pitch.collective += step;
+  cs.operating.pitch.cyclic_sin += step;
+  const Response collective = response(c0, "jacobian_mu_collective");
+  const double thrust_to_sin = (response(cs, "jacobian_mu_sin").thrust - base.thrust) / step;
+  const double thrust_to_collective = (collective.thrust - base.thrust) / step;
+  const std::complex<double> moment_to_collective = (collective.moment - base.moment) / step;
+
+  const AeroelasticSolver solver(c, Backend::cpu);
+  const Eigen::Matrix3d j = estimated_trim_jacobian(c, solver.flap_frequency());
+  const std::complex<double> estimate(j(1, 0), j(2, 0));
+  const auto deg = [](std::complex<double> z) { return to_deg(std::arg(z)); };
+  std::printf(
+      "per rad: dT/dtheta_0 %.0f (estimate %.0f), dT/dtheta_1s %.0f (estimate %.0f); "
+      "dM/dtheta_0 %.0f N m at %.1f deg (estimate %.0f at %.1f deg)\n",
+      thrust_to_collective, j(0, 0), thrust_to_sin, j(0, 2), std::abs(moment_to_collective),
+      deg(moment_to_collective), std::abs(estimate), deg(estimate));
+  // Measured: the thrust 1.08 and 1.28 of the estimate's (the blade element's uniform inflow
+  // leaves out how the wake's induced velocity varies over the disc), the moment from collective
+  // 1.04 of it, 12 deg further round from the pitch. Within 20 %, 35 % and 30 %,
+  // 15 deg; without the advance ratio's terms the estimate has none of them.
+  EXPECT_NEAR(thrust_to_collective / j(0, 0), 1.0, 0.2);
+  EXPECT_NEAR(thrust_to_sin / j(0, 2), 1.0, 0.35);
+  EXPECT_NEAR(std::abs(moment_to_collective) / std::abs(estimate), 1.0, 0.3);
+  EXPECT_NEAR(deg(moment_to_collective), deg(estimate), 15.0);
 }
 
 }  // namespace
