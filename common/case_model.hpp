@@ -127,7 +127,9 @@ struct TrimTarget {
   // by secants from a hold of 2; or "estimate" (true), the flap-mode estimate the trim started
   // from, without secants. Perturbed runs of HART II at 4 deg steps measured the rotor's own
   // hub-moment columns, in either wake: the met Jacobian's are turned 43 deg from them, the
-  // estimate's lie within 14 % (perf/README.md, "Tried: updates two revolutions apart").
+  // estimate's lie within 14 % (perf/README.md, "Tried: updates two revolutions apart"). On
+  // the estimate, ten free revolutions and a hold of 3 met the target in the last revolution
+  // (residual 0.90; "Trim met in the free wake").
   bool free_wake_retrim_on_estimate = false;
 };
 

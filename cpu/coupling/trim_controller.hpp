@@ -31,7 +31,9 @@
 // wake changes by 16 % at most and the flap-mode estimate the trim starts from matches to 14 %;
 // and a move takes three revolutions and more to settle, the first overshooting (perf/README.md,
 // "Tried: updates two revolutions apart"). RetrimPolicy::jacobian therefore lets the trim taken
-// up again start from a Jacobian of the caller's choice (the flap-mode estimate) instead.
+// up again step on a Jacobian of the caller's choice instead: on the flap-mode estimate, two
+// updates three revolutions apart met the target in HART II's last revolution (residual 0.90,
+// perf/README.md, "Trim met in the free wake").
 #include <Eigen/Dense>
 #include <optional>
 #include <vector>
