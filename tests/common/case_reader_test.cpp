@@ -89,13 +89,14 @@ TEST(CaseReader, FreeWakeRetrimHoldSpacesTheUpdates) {
                               "operating.trim.free_wake_retrim_hold=2"})
                 .data.operating.trim->free_wake_retrim_hold,
             2);
+  expect_error<InputError>([&] { read_case(hart2, {"operating.trim.free_wake_retrim_hold=2"}); },
+                           {"operating.trim.free_wake_retrim_hold", "free_wake_retrim_after"});
   expect_error<InputError>(
-      [&] { read_case(hart2, {"operating.trim.free_wake_retrim_hold=2"}); },
-      {"operating.trim.free_wake_retrim_hold", "free_wake_retrim_after"});
-  expect_error<InputError>([&] {
-    read_case(hart2, {"operating.trim.free_wake_retrim_after=3",
-                      "operating.trim.free_wake_retrim_hold=0"});
-  }, {"operating.trim.free_wake_retrim_hold"});
+      [&] {
+        read_case(hart2, {"operating.trim.free_wake_retrim_after=3",
+                          "operating.trim.free_wake_retrim_hold=0"});
+      },
+      {"operating.trim.free_wake_retrim_hold"});
   EXPECT_FALSE(read_case(hart2).data.operating.trim->free_wake_retrim_on_estimate);
   EXPECT_TRUE(read_case(hart2, {"operating.trim.free_wake_retrim_jacobian=estimate"})
                   .data.operating.trim->free_wake_retrim_on_estimate);
