@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <sstream>
+#include <string>
+#include <thread>
 
 namespace rw {
 namespace {
@@ -21,6 +24,26 @@ TEST(Progress, PlainLinesOffTerminalAtEachRevolutionAndAtTheEnd) {
   EXPECT_NE(text.find("step 8/8  rev 2.00/2.00  particles 800"), std::string::npos);
   EXPECT_NE(text.find("ETA 0 s"), std::string::npos);
   EXPECT_EQ(text.find("step 2/8"), std::string::npos);  // throttled within a revolution
+}
+
+// A restarted run's ETA comes from the steps it took itself: 490 steps left at the pace of its
+// first 9 (at least 20 ms) is at least 1 s. Counting the 500 steps before the restart as taken in
+// no time would promise the end in 0 s.
+TEST(Progress, RestartedRunPacesItsEtaOnItsOwnSteps) {
+  std::ostringstream out;
+  Progress p(1000, 10.0, out, false);
+  p.update(501, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  p.update(510, 1);
+  const std::string text = out.str();
+  const std::size_t at = text.rfind("ETA ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GE(std::stod(text.substr(at + 4)), 1.0) << text;
+}
+
+TEST(Progress, EtaAtThePaceOfTheStepsGiven) {
+  EXPECT_DOUBLE_EQ(Progress::remaining_seconds(300, 20.0, 100), 60.0);
+  EXPECT_DOUBLE_EQ(Progress::remaining_seconds(300, 0.0, 0), 0.0);
 }
 
 TEST(Progress, RedrawsOneLineOnATerminal) {
