@@ -163,6 +163,7 @@ enum class VortexKernel { winckelmans_leonard, gaussian };
 enum class Stretching { transposed, classical, none };
 enum class Integrator { rk2, rk3 };
 enum class Diffusion { none, core_spreading };
+enum class Summation { direct, tree };
 
 struct WakeModel {
   VortexKernel kernel = VortexKernel::winckelmans_leonard;
@@ -198,6 +199,11 @@ struct WakeModel {
   // (common/particle_relaxation.hpp), factor in [0, 1]; 0 = off. Done inside the particle step,
   // whose last stage then sums the full velocity gradient instead of the stretching.
   double relaxation = 0.0;
+  // The particles' Biot-Savart sums: all pairs, or (CPU backend only) the tree code to dipole
+  // order with opening angle tree_theta (cpu/particles/particle_tree.hpp; velocity error about
+  // 2e-3 RMS at 0.35 on the HART II wake, measured in perf/README.md).
+  Summation summation = Summation::direct;
+  double tree_theta = 0.35;
   // Relax only every this many steps, by 1 - (1 - relaxation)^k: the same damping per unit time
   // (the field's vorticity changes little over a few small steps), k times fewer gradient stages.
   int relaxation_every_steps = 1;

@@ -297,6 +297,11 @@ WakeModel read_wake(MapReader& root) {
   w.push_out_crossings = r.flag("push_out_crossings", true);
   w.merge_theta = r.number("merge_theta", unit::none, in_range(0.0, 1.0), 0.0);
   w.relaxation = r.number("relaxation", unit::none, in_range(0.0, 1.0), 0.0);
+  w.summation = choose(r, "summation",
+                       std::vector<std::pair<std::string, Summation>>{
+                           {"direct", Summation::direct}, {"tree", Summation::tree}},
+                       "direct");
+  w.tree_theta = r.number("tree_theta", unit::none, in_range(0.05, 0.9), 0.35);
   w.relaxation_every_steps = r.integer("relaxation_every_steps", 1, 1000, 1);
   w.prune_age = r.number("prune_age", unit::s, non_negative(), 0.0);
   w.prune_radius = r.number("prune_radius", unit::m, non_negative(), 0.0);

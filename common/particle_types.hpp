@@ -34,6 +34,12 @@ enum class Integrator {
   rk3_williamson,  // third order, low storage (Williamson, J. Comput. Phys. 35, 1980, case 7)
 };
 
+// How the particles' velocity on each other (and on points) is summed.
+enum class Summation {
+  direct,  // all pairs: exact to rounding, O(N^2); the CUDA backend's only way
+  tree,    // CPU backend: tree code to dipole order, O(N log N) (cpu/particles/particle_tree.hpp)
+};
+
 // Viscous diffusion of the particle field.
 enum class Diffusion {
   none,
@@ -52,6 +58,8 @@ struct ParticleOptions {
   // After every step, grow each core that is smaller than the step can integrate for the particle's
   // own strength (common/particle_stability.hpp).
   bool limit_cores_to_step = false;
+  Summation summation = Summation::direct;
+  double tree_theta = 0.35;  // opening angle of the tree code, in (0, 1)
 
   // Blow-up guards checked after every step (DivergenceError when violated):
   // any non-finite position, strength or core size; max |alpha| above an absolute bound; max

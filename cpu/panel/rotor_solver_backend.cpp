@@ -21,6 +21,9 @@ particles::ParticleOptions particle_options(const Case& c) {
                                                          : particles::Diffusion::none;
   o.kinematic_viscosity_m2_s = c.operating.kinematic_viscosity;
   o.limit_cores_to_step = w.step_limited_cores;
+  o.summation =
+      w.summation == Summation::tree ? particles::Summation::tree : particles::Summation::direct;
+  o.tree_theta = w.tree_theta;
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include "common/particle_stability.hpp"
 #include "cpu/particles/host_diagnostics.hpp"
 #include "cpu/particles/pair_interactions.hpp"
+#include "cpu/particles/particle_tree.hpp"
 
 namespace rw::particles {
 namespace {
@@ -153,9 +154,8 @@ class CpuParticleEngine final : public ParticleEngine {
     cpu::PairOutputs o{out.u, out.v, out.w};
     if (want_gradient)
       for (int k = 0; k < 9; ++k) o.grad[k] = out.grad[k];
-    cpu::pair_interactions(
-        m_options.kernel, want_gradient ? cpu::PairMode::gradient : cpu::PairMode::velocity,
-        sources(), {pts.x, pts.y, pts.z, nullptr, nullptr, nullptr, pts.count}, o);
+    sum_pairs(want_gradient ? cpu::PairMode::gradient : cpu::PairMode::velocity,
+              {pts.x, pts.y, pts.z, nullptr, nullptr, nullptr, pts.count}, o);
   }
 
   ParticleArraysView particles() const override {
@@ -222,6 +222,16 @@ class CpuParticleEngine final : public ParticleEngine {
   ParticleArraysView finish_download() override { return m_download.view(); }
 
  private:
+  // The particles' sums at the targets, all pairs or by the tree code (options().summation).
+  void sum_pairs(cpu::PairMode mode, const cpu::TargetArrays& targets,
+                 const cpu::PairOutputs& out) const {
+    if (m_options.summation == Summation::tree)
+      cpu::tree_interactions(m_options.kernel, mode, sources(), targets, out,
+                             cpu::TreeOptions{m_options.tree_theta});
+    else
+      cpu::pair_interactions(m_options.kernel, mode, sources(), targets, out);
+  }
+
   cpu::SourceArrays sources() const {
     return {m_state[0].data(), m_state[1].data(), m_state[2].data(), m_state[3].data(),
             m_state[4].data(), m_state[5].data(), m_state[6].data(), count()};
@@ -254,10 +264,10 @@ class CpuParticleEngine final : public ParticleEngine {
       o.dalpha_z = m_rhs[5].data();
     }
     if (m_mutual)
-      cpu::pair_interactions(m_options.kernel, mode, sources(),
-                             {m_state[0].data(), m_state[1].data(), m_state[2].data(),
-                              m_state[3].data(), m_state[4].data(), m_state[5].data(), n},
-                             o);
+      sum_pairs(mode,
+                {m_state[0].data(), m_state[1].data(), m_state[2].data(), m_state[3].data(),
+                 m_state[4].data(), m_state[5].data(), n},
+                o);
     if (mode == cpu::PairMode::gradient) {
       if (m_options.stretching != Stretching::none) add_stretching(m_grad);
       for (auto& w : m_omega) w.resize(n);

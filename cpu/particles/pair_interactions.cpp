@@ -19,11 +19,6 @@ namespace {
 
 // Sums over all sources for one target (alpha_t unused in velocity and gradient modes).
 // out: U[3], then A[3] and G[3] (stretching) or A[3], G unused, and M[9] (gradient).
-// One clone per instruction set; the loader's resolver picks one (GCC function multiversioning).
-// The attribute sits on the function holding the simd loop itself: a loop inlined into a clone
-// from a function without it is not vectorised for the clone's instruction set.
-#define RW_PARTICLE_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 
 // The nine gradient moments M_ij = sum fp (r x alpha)_i r_j of one target, out[9]. A loop of its
 // own: with them in the velocity loop (15 reductions) GCC leaves the loop scalar, 20 times slower.
@@ -190,11 +185,17 @@ void pair_interactions(Kernel kernel, PairMode mode, const SourceArrays& sources
   for (std::ptrdiff_t c = 0; c < chunks; ++c) {
     const std::size_t b = std::size_t(c) * chunk;
     const std::size_t e = b + chunk < targets.count ? b + chunk : targets.count;
-    if (kernel == Kernel::winckelmans_leonard) {
-      kernel_range<Kernel::winckelmans_leonard>(mode, sources, targets, out, b, e);
-    } else {
-      kernel_range<Kernel::gaussian>(mode, sources, targets, out, b, e);
-    }
+    pair_interactions_serial(kernel, mode, sources, targets, out, b, e);
+  }
+}
+
+void pair_interactions_serial(Kernel kernel, PairMode mode, const SourceArrays& sources,
+                              const TargetArrays& targets, const PairOutputs& out,
+                              std::size_t begin, std::size_t end) {
+  if (kernel == Kernel::winckelmans_leonard) {
+    kernel_range<Kernel::winckelmans_leonard>(mode, sources, targets, out, begin, end);
+  } else {
+    kernel_range<Kernel::gaussian>(mode, sources, targets, out, begin, end);
   }
 }
 

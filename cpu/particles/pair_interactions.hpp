@@ -5,6 +5,13 @@
 
 #include "common/particle_types.hpp"
 
+// On a function holding an `omp simd` loop: one clone per instruction set, the loader's resolver
+// picks one (GCC function multiversioning). The attribute sits on the function holding the loop
+// itself: a loop inlined into a clone from a function without it is not vectorised for the
+// clone's instruction set.
+#define RW_PARTICLE_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+
 namespace rw::particles::cpu {
 
 // What one pass computes per target.
@@ -38,5 +45,9 @@ struct PairOutputs {
 // OpenMP over targets; the loop over sources vectorises (see the .cpp for how).
 void pair_interactions(Kernel kernel, PairMode mode, const SourceArrays& sources,
                        const TargetArrays& targets, const PairOutputs& out);
+// The same for targets [begin, end) on the calling thread (for callers that thread themselves).
+void pair_interactions_serial(Kernel kernel, PairMode mode, const SourceArrays& sources,
+                              const TargetArrays& targets, const PairOutputs& out,
+                              std::size_t begin, std::size_t end);
 
 }  // namespace rw::particles::cpu

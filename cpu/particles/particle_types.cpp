@@ -61,6 +61,9 @@ void validate(const ParticleOptions& o, const char* context) {
     throw InputError(where + ": max_alpha_growth_per_step: expected a factor > 1");
   if (!(o.max_distance_m > 0.0))
     throw InputError(where + ": max_distance_m: expected a positive distance (m)");
+  if (!(o.tree_theta > 0.0 && o.tree_theta < 1.0))
+    throw InputError(where + ": tree_theta = " + std::to_string(o.tree_theta) +
+                     ": expected an opening angle in (0, 1)");
   if (o.cuda_block_size < 32 || o.cuda_block_size > 1024 || o.cuda_block_size % 32 != 0)
     throw InputError(where + ": cuda_block_size = " + std::to_string(o.cuda_block_size) +
                      ": expected a multiple of 32 in [32, 1024]");

@@ -446,6 +446,10 @@ class CudaParticleEngine final : public ParticleEngine {
 }  // namespace
 
 std::unique_ptr<ParticleEngine> make_cuda_particle_engine(const ParticleOptions& options) {
+  if (options.summation == Summation::tree)
+    throw InputError(
+        "wake.summation: tree is the cpu backend's; the cuda backend sums all pairs directly "
+        "(set wake.summation: direct, or run --backend cpu)");
   const CudaDeviceInfo& info = cuda_device_info();
   if (info.device_count == 0)
     throw Error("vortex-particle engine, cuda backend: no usable CUDA device (" + info.error +

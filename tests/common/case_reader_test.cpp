@@ -119,6 +119,18 @@ TEST(CaseReader, EarlyWakeInflowIsUniformOrDrees) {
       {"schedule.early_wake_inflow", "early_wake: free"});
 }
 
+TEST(CaseReader, ParticleSumsAreDirectOrByTheTree) {
+  const std::string hart2 = kCases + "hart2_baseline.yaml";
+  EXPECT_EQ(read_case(hart2).data.wake.summation, Summation::direct);
+  const Case c = read_case(hart2, {"wake.summation=tree", "wake.tree_theta=0.25"}).data;
+  EXPECT_EQ(c.wake.summation, Summation::tree);
+  EXPECT_DOUBLE_EQ(c.wake.tree_theta, 0.25);
+  expect_error<InputError>([&] { read_case(hart2, {"wake.summation=fmm"}); },
+                           {"wake.summation", "direct", "tree"});
+  expect_error<InputError>([&] { read_case(hart2, {"wake.tree_theta=1.2"}); },
+                           {"wake.tree_theta"});
+}
+
 TEST(CaseReader, StationsMustIncrease) {
   const auto f = write_temp(
       "bad_r.yaml",

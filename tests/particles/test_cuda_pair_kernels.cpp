@@ -99,7 +99,9 @@ TEST(CudaPairKernels, AllVariantsMatchFp64Reference) {
                                    " tpt " + std::to_string(tpt) + " block " +
                                    std::to_string(block);
           EXPECT_LT(std::sqrt(eu / nu), 1e-5) << what;
-          if (nd > 0) EXPECT_LT(std::sqrt(ed / nd), 1e-5) << what;
+          if (nd > 0) {
+            EXPECT_LT(std::sqrt(ed / nd), 1e-5) << what;
+          }
           if (m == gpu::PairMode::velocity && tpt == 2 && block == 128)
             std::printf("[measured] cuda kernel %d velocity rel L2 %.2e\n", int(k),
                         std::sqrt(eu / nu));
