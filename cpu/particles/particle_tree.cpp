@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <numeric>
 #include <vector>
 
@@ -16,6 +15,10 @@ namespace {
 
 constexpr int kMortonBits = 21;     // per axis: 63-bit keys
 constexpr std::size_t kGroup = 32;  // targets per traversal
+// The Gaussian kernel's expansion is the singular one: it is used where every core is below this
+// share of theta d, so at least (1 - theta) / (0.2 theta) cores from the nearest particle (9.3 at
+// theta 0.35), where the Gaussian differs from 1/r^3 by less than exp(-9.3^2 / 2) ~ 1e-19.
+constexpr float kGaussianCoreShare = 0.2f;
 
 // The 21 low bits of v spread to every third bit.
 std::uint64_t spread_bits(std::uint64_t v) {
@@ -277,22 +280,13 @@ struct Workspace {
   std::array<std::array<float, kGroup>, 15> res;  // u v w, dalpha x y z, grad 9
 };
 
-float spread() {
-  static float v = std::getenv("RW_TREE_SPREAD") ? std::atof(std::getenv("RW_TREE_SPREAD")) : 1.0f;
-  return v;
-}
-float gauss() {
-  static float v = std::getenv("RW_TREE_GAUSS") ? std::atof(std::getenv("RW_TREE_GAUSS")) : 0.04f;
-  return v;
-}
 bool wants_gradient(PairMode m) { return m != PairMode::velocity; }
 
 // Whether the expansion's one core stands for the node's cores at distance d (particle_tree.hpp).
 bool cores_far(Kernel kernel, const Node& n, float d, float theta) {
-  const float reach = theta * d;
-  if (kernel == Kernel::winckelmans_leonard)
-    return n.core2_max - n.core2_min <= spread() * reach * reach;
-  return n.core2_max <= gauss() * reach * reach;
+  const float reach2 = theta * d * theta * d;
+  if (kernel == Kernel::winckelmans_leonard) return n.core2_max - n.core2_min <= reach2;
+  return n.core2_max <= kGaussianCoreShare * kGaussianCoreShare * reach2;
 }
 
 // Adds the far nodes' expansions at target k of the group to its results, in the mode's form.

@@ -3,13 +3,21 @@
 // expansion of common/vortex_multipole.hpp): O(N log N) work where all pairs cost O(N^2).
 //
 // Sources are sorted along a Morton curve and grouped into an octree of leaves of at most
-// leaf_size particles; every node carries its clusters's strength, first moments, radius s (from
-// its centre to its farthest particle) and largest core. Targets are sorted the same way and taken
+// leaf_size particles; every node carries its cluster's strength, first moments, radius s (from
+// its centre to its farthest particle) and cores. Targets are sorted the same way and taken
 // in groups of 32 neighbours. A node is far from a group when, with d the distance from the
 // node's centre to the group's nearest possible point,
-//   s <= theta d    (the expansion's error, O(theta^2) of the node's own contribution) and
-//   sigma_max <= theta d / 2   (every core small against the distance, so that the singular
-//                                kernel is the regularised one to O((theta / 2)^4)).
+//   s <= theta d                          (the expansion's error, O(theta^2) of the node's own
+//                                          contribution), and
+//   sigma_max^2 - sigma_min^2 <= (theta d)^2   for the Winckelmans-Leonard kernel, whose expansion
+//                                          takes the node's |alpha|-weighted mean square core for
+//                                          every particle: the kernel depends on the core at
+//                                          O(sigma^2 (sigma_p^2 - sigma^2) / d^4), so the spread
+//                                          of cores costs O(theta^2) too, or
+//   sigma_max <= 0.2 theta d               for the Gaussian one, expanded as the singular kernel.
+// On the HART II wake (cores 0.04 to 0.9 m, median 0.26 m) halving the spread allowed halves the
+// velocity error at theta 0.25 (1.0e-3 to 5.4e-4 RMS) for twice the direct pairs; at 0.35 the
+// expansion's own error dominates (2.3e-3 against 1.6e-3).
 // Far nodes add their expansion; the particles of near leaves are gathered and summed pair by pair
 // with the all-pairs loops of pair_interactions.cpp, so the near field is exactly that of the
 // direct sum. theta -> 0 gives the direct sum itself.

@@ -148,7 +148,8 @@ struct Comparison {
   double velocity, second;  // relative RMS errors: velocity, and stretching or gradient
 };
 
-Comparison tree_against_direct(const ParticleArrays& a, cpu::PairMode mode, double theta) {
+Comparison tree_against_direct(const ParticleArrays& a, cpu::PairMode mode, double theta,
+                               Kernel kernel = Kernel::winckelmans_leonard) {
   const cpu::SourceArrays s{a.x.data(),       a.y.data(),       a.z.data(),     a.alpha_x.data(),
                             a.alpha_y.data(), a.alpha_z.data(), a.sigma.data(), a.size()};
   const cpu::TargetArrays t{a.x.data(),       a.y.data(),       a.z.data(), a.alpha_x.data(),
@@ -172,10 +173,25 @@ TEST(ParticleTree, TinyOpeningAngleIsTheDirectSum) {
   const ParticleArrays a = test::random_cloud(rng, 6000, 0.02, 0.05);
   for (const cpu::PairMode mode : {cpu::PairMode::velocity, cpu::PairMode::transposed,
                                    cpu::PairMode::classical, cpu::PairMode::gradient}) {
-    const Comparison e = tree_against_direct(a, mode, 1e-4);
-    EXPECT_LT(e.velocity, 1e-5) << int(mode);
-    EXPECT_LT(e.second, 1e-5) << int(mode);
+    for (const Kernel kernel : {Kernel::winckelmans_leonard, Kernel::gaussian}) {
+      const Comparison e = tree_against_direct(a, mode, 1e-4, kernel);
+      EXPECT_LT(e.velocity, 1e-5) << int(mode) << int(kernel);
+      EXPECT_LT(e.second, 1e-5) << int(mode) << int(kernel);
+    }
   }
+}
+
+// The Gaussian kernel's far field is the singular expansion, taken only where every core is small
+// against the distance: on the ring stack at theta 0.35 its error is that of the expansion, below
+// 1.5e-2 RMS (measured: see the output).
+TEST(ParticleTree, GaussianKernelFarFieldIsTheSingularOne) {
+  std::mt19937 rng(6);
+  const ParticleArrays a = ring_stack(rng);
+  const Comparison e = tree_against_direct(a, cpu::PairMode::transposed, 0.35, Kernel::gaussian);
+  std::printf("[measured] gaussian kernel, theta 0.35: velocity %.2e, stretching %.2e\n",
+              e.velocity, e.second);
+  EXPECT_LT(e.velocity, 1.5e-2);
+  EXPECT_LT(e.second, 1.5e-2);
 }
 
 // The error is set by the opening angle: halving theta cuts it at least threefold (second order:
