@@ -5,6 +5,7 @@
 set(bench_particles_sources
   ${CMAKE_CURRENT_LIST_DIR}/particles/bench_cpu_pairs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particles/bench_cpu_tree.cpp
+  ${CMAKE_SOURCE_DIR}/tests/io/vtp_parser.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particles/bench_relaxation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particles/cpu_fma_peak.cpp)
 if(RW_HAVE_CUDA)

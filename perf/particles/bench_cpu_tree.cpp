@@ -3,16 +3,21 @@
 // the tree's passes, on a rotor-like wake. Counters: the tree's speed-up over the all-pairs pass
 // measured here, its relative RMS errors against it (velocity, stretching), and the work per
 // target (pairs summed directly, cluster expansions evaluated).
+// With RW_BENCH_WAKE_VTP naming a wake snapshot a run wrote (outputs.vtk_every_steps, e.g.
+// RUN/vtk/wake_001534.vtp), BM_CpuTreeOnSnapshot/theta does the same on that wake.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "cpu/particles/pair_interactions.hpp"
 #include "cpu/particles/particle_tree.hpp"
+#include "tests/io/vtp_parser.hpp"
 
 namespace rw::particles::perf {
 namespace {
@@ -68,10 +73,21 @@ double rms_difference(const Pass& a, const Pass& b, int first) {
   return std::sqrt(d / s);
 }
 
-void BM_CpuTreeVersusPairs(benchmark::State& state) {
-  const std::size_t n = std::size_t(state.range(0));
-  const double theta = double(state.range(1)) / 100.0;
-  const ParticleArrays a = rotor_wake(n);
+// The particles of a wake snapshot (vorticity, core_size, Points).
+ParticleArrays snapshot(const std::string& path) {
+  const test::ParsedVtp v = test::parse_vtp(path);
+  const auto& x = v.array("Points", "Points").reals;
+  const auto& al = v.array("PointData", "vorticity").reals;
+  const auto& sg = v.array("PointData", "core_size").reals;
+  ParticleArrays a;
+  for (std::size_t i = 0; i < sg.size(); ++i)
+    a.push_back({x[3 * i], x[3 * i + 1], x[3 * i + 2]}, {al[3 * i], al[3 * i + 1], al[3 * i + 2]},
+                sg[i], 0, 0.0);
+  return a;
+}
+
+void tree_versus_pairs(benchmark::State& state, const ParticleArrays& a, double theta) {
+  const std::size_t n = a.size();
   const cpu::SourceArrays s{a.x.data(),       a.y.data(),       a.z.data(),     a.alpha_x.data(),
                             a.alpha_y.data(), a.alpha_z.data(), a.sigma.data(), n};
   const cpu::TargetArrays t{a.x.data(),       a.y.data(),       a.z.data(), a.alpha_x.data(),
@@ -102,10 +118,28 @@ void BM_CpuTreeVersusPairs(benchmark::State& state) {
   state.counters["near_pairs_per_target"] = counts.near_pairs / double(n);
   state.counters["far_per_target"] = counts.far_evaluations / double(n);
 }
+
+void BM_CpuTreeVersusPairs(benchmark::State& state) {
+  tree_versus_pairs(state, rotor_wake(std::size_t(state.range(0))), double(state.range(1)) / 100.0);
+}
 BENCHMARK(BM_CpuTreeVersusPairs)
     ->ArgsProduct({{1 << 14, 1 << 15, 1 << 16, 1 << 17}, {25, 35, 50}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
+
+const bool registered_snapshot = [] {
+  const char* path = std::getenv("RW_BENCH_WAKE_VTP");
+  if (path == nullptr) return false;
+  static const ParticleArrays wake = snapshot(path);
+  for (const int theta : {25, 35, 50})
+    benchmark::RegisterBenchmark(
+        "BM_CpuTreeOnSnapshot",
+        [theta](benchmark::State& s) { tree_versus_pairs(s, wake, theta / 100.0); })
+        ->Arg(theta)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 }  // namespace
 }  // namespace rw::particles::perf
