@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "common/error.hpp"
@@ -311,6 +312,83 @@ void add_far_field(PairMode mode, Workspace& ws, std::size_t k) {
   }
 }
 
+// Copies group [b, b + m) of the sorted targets into the workspace; returns its centre and radius.
+std::pair<Vec3f, float> load_group(const TargetArrays& targets,
+                                   const std::vector<std::uint32_t>& order, std::size_t b,
+                                   std::size_t m, Workspace& ws) {
+  const bool has_alpha = targets.alpha_x != nullptr;
+  Vec3f c{};
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t t = order[b + k];
+    ws.tx[k] = targets.x[t];
+    ws.ty[k] = targets.y[t];
+    ws.tz[k] = targets.z[t];
+    ws.tax[k] = has_alpha ? targets.alpha_x[t] : 0.0f;
+    ws.tay[k] = has_alpha ? targets.alpha_y[t] : 0.0f;
+    ws.taz[k] = has_alpha ? targets.alpha_z[t] : 0.0f;
+    c += Vec3f{ws.tx[k], ws.ty[k], ws.tz[k]};
+  }
+  c = c / float(m);
+  float radius = 0.0f;
+  for (std::size_t k = 0; k < m; ++k)
+    radius = std::max(radius, norm(Vec3f{ws.tx[k], ws.ty[k], ws.tz[k]} - c));
+  return {c, radius};
+}
+
+// Walks the tree for a group (centre c, radius): far nodes into ws.far, the particles of near
+// leaves gathered into ws.near.
+void walk_tree(const Octree& tree, Kernel kernel, float theta, Vec3f c, float radius, Workspace& ws,
+               std::vector<std::uint32_t>& stack) {
+  for (auto& f : ws.near) f.clear();
+  ws.far.clear();
+  stack.assign(1, 0u);
+  while (!stack.empty()) {
+    const Node& n = tree.nodes()[stack.back()];
+    stack.pop_back();
+    const float d = norm(n.centre - c) - radius;
+    if (d > 0.0f && n.radius <= theta * d && cores_far(kernel, n, d, theta)) {
+      ws.far.add(n, kernel == Kernel::winckelmans_leonard ? n.core2 : 0.0f);
+    } else if (n.children == 0) {
+      for (int f = 0; f < 7; ++f)
+        ws.near[f].insert(ws.near[f].end(), tree.field(f) + n.begin, tree.field(f) + n.end);
+    } else {
+      for (std::uint32_t k = 0; k < n.children; ++k) stack.push_back(n.first_child + k);
+    }
+  }
+}
+
+// The group's results in the workspace, as the pair loops write them for `mode`.
+PairOutputs group_outputs(PairMode mode, Workspace& ws) {
+  PairOutputs o{ws.res[0].data(), ws.res[1].data(), ws.res[2].data()};
+  if (mode == PairMode::transposed || mode == PairMode::classical) {
+    o.dalpha_x = ws.res[3].data();
+    o.dalpha_y = ws.res[4].data();
+    o.dalpha_z = ws.res[5].data();
+  } else if (mode == PairMode::gradient) {
+    for (int q = 0; q < 9; ++q) o.grad[q] = ws.res[6 + q].data();
+  }
+  return o;
+}
+
+// Adds the group's results to the targets' outputs.
+void store_group(PairMode mode, const std::vector<std::uint32_t>& order, std::size_t b,
+                 std::size_t m, const Workspace& ws, const PairOutputs& out) {
+  const bool stretching = mode == PairMode::transposed || mode == PairMode::classical;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t t = order[b + k];
+    out.u[t] += ws.res[0][k];
+    out.v[t] += ws.res[1][k];
+    out.w[t] += ws.res[2][k];
+    if (stretching) {
+      out.dalpha_x[t] += ws.res[3][k];
+      out.dalpha_y[t] += ws.res[4][k];
+      out.dalpha_z[t] += ws.res[5][k];
+    } else if (mode == PairMode::gradient) {
+      for (int q = 0; q < 9; ++q) out.grad[q][t] += ws.res[6 + q][k];
+    }
+  }
+}
+
 }  // namespace
 
 TreeCounts tree_interactions(Kernel kernel, PairMode mode, const SourceArrays& sources,
@@ -331,7 +409,6 @@ TreeCounts tree_interactions(Kernel kernel, PairMode mode, const SourceArrays& s
   std::vector<std::uint64_t> target_keys;
   const std::vector<std::uint32_t> order =
       morton_order(targets.x, targets.y, targets.z, targets.count, target_keys);
-  const bool has_alpha = targets.alpha_x != nullptr;
   const auto theta = float(options.theta);
   const std::ptrdiff_t groups = std::ptrdiff_t((targets.count + kGroup - 1) / kGroup);
   double near_pairs = 0.0, far_evaluations = 0.0;
@@ -344,72 +421,20 @@ TreeCounts tree_interactions(Kernel kernel, PairMode mode, const SourceArrays& s
     for (std::ptrdiff_t gi = 0; gi < groups; ++gi) {
       const std::size_t b = std::size_t(gi) * kGroup;
       const std::size_t m = std::min(kGroup, targets.count - b);
-      Vec3f c{};
-      for (std::size_t k = 0; k < m; ++k) {
-        const std::uint32_t t = order[b + k];
-        ws.tx[k] = targets.x[t];
-        ws.ty[k] = targets.y[t];
-        ws.tz[k] = targets.z[t];
-        ws.tax[k] = has_alpha ? targets.alpha_x[t] : 0.0f;
-        ws.tay[k] = has_alpha ? targets.alpha_y[t] : 0.0f;
-        ws.taz[k] = has_alpha ? targets.alpha_z[t] : 0.0f;
-        c += Vec3f{ws.tx[k], ws.ty[k], ws.tz[k]};
-      }
-      c = c / float(m);
-      float group_radius = 0.0f;
-      for (std::size_t k = 0; k < m; ++k)
-        group_radius = std::max(group_radius, norm(Vec3f{ws.tx[k], ws.ty[k], ws.tz[k]} - c));
-
-      // Walk the tree: far nodes to the list, near leaves' particles into the gather buffers.
-      for (auto& f : ws.near) f.clear();
-      ws.far.clear();
-      stack.assign(1, 0u);
-      while (!stack.empty()) {
-        const Node& n = tree.nodes()[stack.back()];
-        stack.pop_back();
-        const float d = norm(n.centre - c) - group_radius;
-        if (d > 0.0f && n.radius <= theta * d && cores_far(kernel, n, d, theta)) {
-          ws.far.add(n, kernel == Kernel::winckelmans_leonard ? n.core2 : 0.0f);
-        } else if (n.children == 0) {
-          for (int f = 0; f < 7; ++f)
-            ws.near[f].insert(ws.near[f].end(), tree.field(f) + n.begin, tree.field(f) + n.end);
-        } else {
-          for (std::uint32_t k = 0; k < n.children; ++k) stack.push_back(n.first_child + k);
-        }
-      }
-
+      const auto [centre, radius] = load_group(targets, order, b, m, ws);
+      walk_tree(tree, kernel, theta, centre, radius, ws, stack);
       for (auto& r : ws.res) std::fill(r.begin(), r.begin() + std::ptrdiff_t(m), 0.0f);
       const SourceArrays near{ws.near[0].data(), ws.near[1].data(), ws.near[2].data(),
                               ws.near[3].data(), ws.near[4].data(), ws.near[5].data(),
                               ws.near[6].data(), ws.near[0].size()};
       const TargetArrays group{
           ws.tx.data(), ws.ty.data(), ws.tz.data(), ws.tax.data(), ws.tay.data(), ws.taz.data(), m};
-      PairOutputs local{ws.res[0].data(), ws.res[1].data(), ws.res[2].data()};
-      if (mode == PairMode::transposed || mode == PairMode::classical) {
-        local.dalpha_x = ws.res[3].data();
-        local.dalpha_y = ws.res[4].data();
-        local.dalpha_z = ws.res[5].data();
-      } else if (mode == PairMode::gradient) {
-        for (int q = 0; q < 9; ++q) local.grad[q] = ws.res[6 + q].data();
-      }
-      if (near.count > 0) pair_interactions_serial(kernel, mode, near, group, local, 0, m);
+      if (near.count > 0)
+        pair_interactions_serial(kernel, mode, near, group, group_outputs(mode, ws), 0, m);
       for (std::size_t k = 0; k < m; ++k) add_far_field(mode, ws, k);
+      store_group(mode, order, b, m, ws, out);
       near_pairs += double(m) * double(near.count);
       far_evaluations += double(m) * double(ws.far.count);
-
-      for (std::size_t k = 0; k < m; ++k) {
-        const std::uint32_t t = order[b + k];
-        out.u[t] += ws.res[0][k];
-        out.v[t] += ws.res[1][k];
-        out.w[t] += ws.res[2][k];
-        if (local.dalpha_x != nullptr) {
-          out.dalpha_x[t] += ws.res[3][k];
-          out.dalpha_y[t] += ws.res[4][k];
-          out.dalpha_z[t] += ws.res[5][k];
-        }
-        if (mode == PairMode::gradient)
-          for (int q = 0; q < 9; ++q) out.grad[q][t] += ws.res[6 + q][k];
-      }
     }
   }
   counts.near_pairs = near_pairs;
