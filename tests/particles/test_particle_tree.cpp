@@ -201,9 +201,8 @@ TEST(ParticleTree, TinyOpeningAngleIsTheDirectSum) {
 
 // The Gaussian kernel's far field is the singular expansion, taken only where every core is small
 // against the distance: on a stack of 20 rings of 300 at theta 0.35 its error is that of the
-// expansion, below 1.5e-2 RMS (measured 2.8e-3 velocity, 4.9e-3 stretching). (The Gaussian pair
-// loop is the slow one,
-// hence the smaller stack.)
+// expansion, below 1.5e-2 RMS (measured 2.8e-3 velocity, 4.9e-3 stretching). The Gaussian pair
+// loop is the slow one, hence the smaller stack.
 TEST(ParticleTree, GaussianKernelFarFieldIsTheSingularOne) {
   std::mt19937 rng(6);
   const ParticleArrays a = ring_stack(rng, 20, 300);
