@@ -4,59 +4,22 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <utility>
 #include <vector>
 
 #include "common/error.hpp"
 #include "common/vortex_multipole.hpp"
+#include "cpu/particles/far_nodes.hpp"
+#include "cpu/particles/morton_order.hpp"
 
 namespace rw::particles::cpu {
 namespace {
 
-constexpr int kMortonBits = 21;     // per axis: 63-bit keys
 constexpr std::size_t kGroup = 32;  // targets per traversal
 // The Gaussian kernel's expansion is the singular one: it is used where every core is below this
 // share of theta d, so at least (1 - theta) / (0.2 theta) cores from the nearest particle (9.3 at
 // theta 0.35), where the Gaussian differs from 1/r^3 by less than exp(-9.3^2 / 2) ~ 1e-19.
 constexpr float kGaussianCoreShare = 0.2f;
-
-// The 21 low bits of v spread to every third bit.
-std::uint64_t spread_bits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
-// Points ordered along a Morton curve over their bounding cube: neighbours in the order are
-// neighbours in space. Returns the permutation and fills the sorted keys.
-std::vector<std::uint32_t> morton_order(const float* x, const float* y, const float* z,
-                                        std::size_t n, std::vector<std::uint64_t>& keys) {
-  Vec3f lo{x[0], y[0], z[0]}, hi = lo;
-  for (std::size_t i = 1; i < n; ++i) {
-    lo = {std::min(lo.x, x[i]), std::min(lo.y, y[i]), std::min(lo.z, z[i])};
-    hi = {std::max(hi.x, x[i]), std::max(hi.y, y[i]), std::max(hi.z, z[i])};
-  }
-  const float size = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-30f});
-  const double scale = double((1u << kMortonBits) - 1) / double(size);
-  std::vector<std::uint64_t> key(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto q = [&](float v, float o) { return std::uint64_t(double(v - o) * scale); };
-    key[i] = spread_bits(q(x[i], lo.x)) | spread_bits(q(y[i], lo.y)) << 1 |
-             spread_bits(q(z[i], lo.z)) << 2;
-  }
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-  keys.resize(n);
-  for (std::size_t i = 0; i < n; ++i) keys[i] = key[order[i]];
-  return order;
-}
 
 struct Node {
   Vec3f centre;
@@ -185,94 +148,6 @@ class Octree {
   std::vector<Node> m_nodes;
 };
 
-// The far nodes of a target group, gathered into arrays the simd loops read: centre 3, A 3, the
-// rows of M 9, the expansion's core squared (0 for the singular expansion).
-struct FarNodes {
-  std::array<std::vector<float>, 16> f;
-  std::size_t count = 0;
-  void clear() {
-    for (auto& v : f) v.clear();
-    count = 0;
-  }
-  void add(const Node& n, float core2) {
-    const ClusterMoments<float>& m = n.moments;
-    const float v[16] = {n.centre.x, n.centre.y, n.centre.z, m.A.x,    m.A.y,    m.A.z,
-                         m.M[0].x,   m.M[0].y,   m.M[0].z,   m.M[1].x, m.M[1].y, m.M[1].z,
-                         m.M[2].x,   m.M[2].y,   m.M[2].z,   core2};
-    for (int q = 0; q < 16; ++q) f[q].push_back(v[q]);
-    ++count;
-  }
-};
-
-// The loops over far nodes read the arrays through restrict pointers and keep every value in a
-// register, so that they vectorise; velocity and gradient are two loops (with all twelve sums in
-// one the loop stays scalar, as the pair loops' in pair_interactions.cpp).
-#define RW_FAR_NODE_HEAD                            \
-  const float* __restrict cx = far.f[0].data();     \
-  const float* __restrict cy = far.f[1].data();     \
-  const float* __restrict cz = far.f[2].data();     \
-  const float* __restrict ax = far.f[3].data();     \
-  const float* __restrict ay = far.f[4].data();     \
-  const float* __restrict az = far.f[5].data();     \
-  const float* __restrict m0 = far.f[6].data();     \
-  const float* __restrict m1 = far.f[7].data();     \
-  const float* __restrict m2 = far.f[8].data();     \
-  const float* __restrict m3 = far.f[9].data();     \
-  const float* __restrict m4 = far.f[10].data();    \
-  const float* __restrict m5 = far.f[11].data();    \
-  const float* __restrict m6 = far.f[12].data();    \
-  const float* __restrict m7 = far.f[13].data();    \
-  const float* __restrict m8 = far.f[14].data();    \
-  const float* __restrict core2 = far.f[15].data(); \
-  const std::size_t n = far.count
-
-#define RW_FAR_NODE_TERMS                                                                \
-  const Vec3f R{x - cx[q], y - cy[q], z - cz[q]};                                        \
-  const Vec3f A{ax[q], ay[q], az[q]};                                                    \
-  const Vec3f M0{m0[q], m1[q], m2[q]}, M1{m3[q], m4[q], m5[q]}, M2{m6[q], m7[q], m8[q]}; \
-  float g1, g2, g3;                                                                      \
-  wl_radial_terms(dot(R, R), core2[q], g1, g2, g3)
-
-// Velocity of the far nodes at (x, y, z).
-RW_PARTICLE_CLONES Vec3f far_velocity(const FarNodes& far, float x, float y, float z) {
-  RW_FAR_NODE_HEAD;
-  float ux = 0, uy = 0, uz = 0;
-#pragma omp simd reduction(+ : ux, uy, uz)
-  for (std::size_t q = 0; q < n; ++q) {
-    RW_FAR_NODE_TERMS;
-    const Vec3f v = multipole_velocity(R, A, M0, M1, M2, g1, g2);
-    ux += v.x;
-    uy += v.y;
-    uz += v.z;
-  }
-  return {ux, uy, uz};
-}
-
-// Its gradient, g[3 i + q] = du_i/dx_q.
-RW_PARTICLE_CLONES void far_gradient(const FarNodes& far, float x, float y, float z, float* out) {
-  RW_FAR_NODE_HEAD;
-  float s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0, s8 = 0;
-#pragma omp simd reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7, s8)
-  for (std::size_t q = 0; q < n; ++q) {
-    RW_FAR_NODE_TERMS;
-    const Jacobian3T<float> d = multipole_velocity_gradient(R, A, M0, M1, M2, g1, g2, g3);
-    s0 += d.x.x;
-    s1 += d.x.y;
-    s2 += d.x.z;
-    s3 += d.y.x;
-    s4 += d.y.y;
-    s5 += d.y.z;
-    s6 += d.z.x;
-    s7 += d.z.y;
-    s8 += d.z.z;
-  }
-  const float sums[9] = {s0, s1, s2, s3, s4, s5, s6, s7, s8};
-  for (int k = 0; k < 9; ++k) out[k] = sums[k];
-}
-
-#undef RW_FAR_NODE_HEAD
-#undef RW_FAR_NODE_TERMS
-
 // One thread's gathered near sources and far nodes for a target group, and the group's results.
 struct Workspace {
   std::array<std::vector<float>, 7> near;
@@ -347,7 +222,7 @@ void walk_tree(const Octree& tree, Kernel kernel, float theta, Vec3f c, float ra
     stack.pop_back();
     const float d = norm(n.centre - c) - radius;
     if (d > 0.0f && n.radius <= theta * d && cores_far(kernel, n, d, theta)) {
-      ws.far.add(n, kernel == Kernel::winckelmans_leonard ? n.core2 : 0.0f);
+      ws.far.add(n.centre, n.moments, kernel == Kernel::winckelmans_leonard ? n.core2 : 0.0f);
     } else if (n.children == 0) {
       for (int f = 0; f < 7; ++f)
         ws.near[f].insert(ws.near[f].end(), tree.field(f) + n.begin, tree.field(f) + n.end);
