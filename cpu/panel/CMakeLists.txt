@@ -4,7 +4,7 @@ add_library(rw_panel STATIC
   surface_crossing.cpp wake_diagnosis.cpp rotor_vtk.cpp shared_edges.cpp
   panel_kernels_cpu.cpp panel_system.cpp near_wake.cpp section_loads.cpp rotor_solver.cpp
   near_wake_release.cpp rotor_solver_advance.cpp rotor_solver_backend.cpp c81_polars.cpp momentum_inflow.cpp
-  run_rigid.cpp step_worker.cpp)
+  run_rigid.cpp step_worker.cpp segment_clusters.cpp)
 target_link_libraries(rw_panel PUBLIC rw_common rw_backend rw_particles PRIVATE rw_warnings)
 # The segment-field sums: a*b+c fused into FMA (ISO C++ mode would otherwise forbid contraction),
 # sqrt without errno, and no FP traps assumed (without it GCC sinks the divisions of the pair

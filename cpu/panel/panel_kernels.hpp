@@ -86,6 +86,10 @@ class PanelKernels {
   virtual void add_field_at_particles(const particles::ParticleArraysView& p,
                                       const particles::MutableVelocityView& out, bool want_gradient,
                                       void* stream) = 0;
+  // theta in (0, 1): add_field_at_particles takes far segments as clusters expanded to dipole
+  // order (cpu/panel/segment_clusters.hpp), the particle tree's companion; 0, the default, sums
+  // every segment. The CUDA backend always sums every segment.
+  virtual void set_far_field_theta(double /*theta*/) {}
 };
 
 std::unique_ptr<PanelKernels> make_panel_kernels(Backend backend);

@@ -9,8 +9,11 @@
 // AVX2+FMA and baseline SSE2, picked at load time, so the build needs no -march flag.
 #include <omp.h>
 
+#include <optional>
+
 #include "common/panel_ring.hpp"
 #include "cpu/panel/panel_kernels.hpp"
+#include "cpu/panel/segment_clusters.hpp"
 #include "cpu/panel/segment_sums.hpp"
 
 namespace rw::panel {
@@ -118,14 +121,24 @@ class CpuPanelKernels final : public PanelKernels {
     }
   }
 
-  void set_field_segments(const SegmentSet& segments) override { m_field = segments; }
+  void set_field_segments(const SegmentSet& segments) override {
+    m_field = segments;
+    m_clusters.reset();
+  }
+  void set_far_field_theta(double theta) override { m_far_theta = theta; }
 
   void add_field_at_particles(const particles::ParticleArraysView& p,
                               const particles::MutableVelocityView& out, bool want_gradient,
                               void* /*stream*/) override {
+    const bool grad = want_gradient && out.grad[0] != nullptr;
+    // Few particles or few segments: the clusters would save nothing.
+    if (m_far_theta > 0.0 && p.count >= 2048 && m_field.size() >= 256) {
+      if (!m_clusters) m_clusters.emplace(m_field);
+      m_clusters->add_field(p, out, grad, m_far_theta);
+      return;
+    }
     const SegmentArrays s = m_field.view();
     const long n = static_cast<long>(p.count);
-    const bool grad = want_gradient && out.grad[0] != nullptr;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
       const double core = p.sigma ? p.sigma[i] : 0.0;
@@ -145,6 +158,8 @@ class CpuPanelKernels final : public PanelKernels {
 
  private:
   SegmentSet m_field;
+  double m_far_theta = 0.0;
+  std::optional<SegmentClusters> m_clusters;  // of m_field, built at its first use
 };
 
 }  // namespace

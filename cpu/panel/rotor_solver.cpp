@@ -84,6 +84,7 @@ RotorSolver::RotorSolver(const Case& c, std::unique_ptr<PanelKernels> kernels,
       m_near(std::max(c.rotor.blades, 1), c.discretisation.spanwise_panels, c.wake.near_wake_length,
              c.wake.core_size_factor, c.wake.max_shed_particles_per_edge) {
   m_system.set_reuse(options.reuse_factorisation);
+  if (c.wake.summation == Summation::tree) m_kernels->set_far_field_theta(c.wake.tree_theta);
   const int nb = std::max(c.rotor.blades, 1);
   if (options.time_step > 0.0) {
     m_dt = options.time_step;

@@ -5,6 +5,7 @@ rw_add_test(rw_panel_tests
           test_wagner.cpp test_run_rigid.cpp test_backend_parity.cpp test_rotor_solver.cpp test_momentum_inflow.cpp
           test_surface_crossing.cpp test_section_loads.cpp test_shared_edges.cpp
           test_field_kernel.cpp test_step_worker.cpp test_section_moment.cpp
+          test_segment_clusters.cpp
   LIBS rw_panel)
 target_include_directories(rw_panel_tests PRIVATE ${CMAKE_SOURCE_DIR})
 # The Caradonna-Tung hover runs are the longest (about 40 s each on one core): their own binary,
