@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cpu/panel/panel_kernels.hpp"
+#include "tests/relative_rms.hpp"
 
 namespace rw::panel {
 namespace {
@@ -45,16 +46,6 @@ struct Field {
   }
 };
 
-double rms_difference(const Field& a, const Field& b, int first, int last) {
-  double d = 0.0, s = 0.0;
-  for (int k = first; k < last; ++k)
-    for (std::size_t i = 0; i < a.f[k].size(); ++i) {
-      d += std::pow(double(a.f[k][i]) - double(b.f[k][i]), 2);
-      s += std::pow(double(b.f[k][i]), 2);
-    }
-  return std::sqrt(d / s);
-}
-
 // Particles in a slab round the rotor disc (within 0.5 m of its plane), cores 2 to 20 cm.
 particles::ParticleArrays particles_round_the_disc(std::mt19937& rng, std::size_t n) {
   std::uniform_real_distribution<double> xy(-2.4, 2.4), z(-0.5, 0.5), core(0.02, 0.2);
@@ -80,7 +71,7 @@ Errors clustered_against_exact(double theta) {
   Field e(a.size()), c(a.size());
   exact->add_field_at_particles(a.view(), e.view(), true, nullptr);
   clustered->add_field_at_particles(a.view(), c.view(), true, nullptr);
-  return {rms_difference(c, e, 0, 3), rms_difference(c, e, 3, 12)};
+  return {rw::test::relative_rms(c, e, 0, 3), rw::test::relative_rms(c, e, 3, 12)};
 }
 
 // With a tiny opening angle every cluster is near: the clustered path sums every segment exactly,

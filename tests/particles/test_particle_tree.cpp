@@ -11,6 +11,7 @@
 #include "cpu/particles/pair_interactions.hpp"
 #include "cpu/particles/particle_tree.hpp"
 #include "tests/particles/particle_clouds.hpp"
+#include "tests/relative_rms.hpp"
 
 namespace rw::particles {
 namespace {
@@ -153,17 +154,6 @@ struct Result {
   }
 };
 
-// Relative RMS difference of fields [first, last) over all targets.
-double rms_difference(const Result& a, const Result& b, int first, int last) {
-  double d = 0.0, s = 0.0;
-  for (int k = first; k < last; ++k)
-    for (std::size_t i = 0; i < a.f[k].size(); ++i) {
-      d += std::pow(double(a.f[k][i]) - double(b.f[k][i]), 2);
-      s += std::pow(double(b.f[k][i]), 2);
-    }
-  return std::sqrt(d / s);
-}
-
 struct Comparison {
   double velocity, second;  // relative RMS errors: velocity, and stretching or gradient
 };
@@ -179,10 +169,10 @@ Comparison tree_against_direct(const ParticleArrays& a, cpu::PairMode mode, doub
   cpu::tree_interactions(kernel, mode, s, t, tree.outputs(mode), {theta, 64});
   const int second_last = mode == cpu::PairMode::gradient ? 15 : 6;
   const int second_first = mode == cpu::PairMode::gradient ? 6 : 3;
-  return {rms_difference(tree, direct, 0, 3),
+  return {rw::test::relative_rms(tree, direct, 0, 3),
           mode == cpu::PairMode::velocity
               ? 0.0
-              : rms_difference(tree, direct, second_first, second_last)};
+              : rw::test::relative_rms(tree, direct, second_first, second_last)};
 }
 
 // With an opening angle near zero no node is far: every pair is summed directly, only in another
