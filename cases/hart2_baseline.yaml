@@ -64,6 +64,11 @@ discretisation:
   beam_elements: 20
 wake:
   prune_radius: 12.0
+  # The wake older than three revolutions (2.8 R and more downstream at mu 0.15) pruned: at 2 deg
+  # steps the HART II case's root vortex stretched past the guard in its fourth free revolution;
+  # at 4 deg pruning it moved the loads by under 1 % and the Cn M^2 metrics by under 3 %
+  # (perf/README.md, "HART II baseline at 2 deg steps").
+  prune_age: 0.1727  # s, 3 revolutions at 109.12 rad/s
   # Particle cores of 2.5 local panel sizes: with the default 1 the free wake of this case stopped
   # on the stretching guard within two revolutions at 4 and at 1 deg steps; with 2.5 every card run
   # of this stop finished (perf/README.md, "HART II baseline on one H100").

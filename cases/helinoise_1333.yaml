@@ -59,6 +59,11 @@ discretisation:
 # The particle wake as in cases/hart2_baseline.yaml (same rotor, same descent; reasons there).
 wake:
   prune_radius: 12.0
+  # The wake older than three revolutions (2.8 R and more downstream at mu 0.15) pruned: at 2 deg
+  # steps the HART II case's root vortex stretched past the guard in its fourth free revolution;
+  # at 4 deg pruning it moved the loads by under 1 % and the Cn M^2 metrics by under 3 %
+  # (perf/README.md, "HART II baseline at 2 deg steps").
+  prune_age: 0.1714  # s, 3 revolutions at 1050 rpm
   core_size_factor: 2.5
   max_shed_particles_per_edge: 1
   relaxation: 0.3

@@ -44,6 +44,7 @@ inline Case reduced_bo105(const std::string& file, double revolutions) {
   // CPU.
   c.wake.relaxation = 0.0;
   c.wake.merge_theta = 0.0;
+  c.wake.prune_age = 0.0;
   return c;
 }
 
