@@ -97,6 +97,9 @@ class Hart2Reduced(unittest.TestCase):
     ALLOWED = {"name", "description", "discretisation.chordwise_panels",
                "discretisation.spanwise_panels", "discretisation.azimuth_step",
                "wake.core_size_factor", "wake.prune_radius", "wake.max_shed_particles_per_edge",
+               # The full case prunes its wake older than three revolutions; the reduced one's
+               # six keep the results they are documented with.
+               "wake.prune_age",
                # Left to the GPU case: on two CPU cores the relaxation's gradient pass costs about
                # a step, and at 5 deg steps the cores are too large for any merge.
                "wake.relaxation", "wake.merge_theta",
