@@ -1,7 +1,6 @@
 #include "cpu/panel/segment_clusters.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -15,7 +14,7 @@ namespace {
 constexpr int kClusterSegments = 32;
 constexpr std::size_t kGroup = 32;  // particles per traversal
 
-// One thread's near segments, far clusters and the results of a group.
+// One thread's gathered near segments and far clusters for a group of particles.
 struct Workspace {
   SegmentSet near;
   particles::cpu::FarNodes far;
